@@ -29,7 +29,8 @@ struct Diagnostic {
 // Collects diagnostics of one operation. Not thread-safe; give each worker its own.
 class Diagnostics {
 public:
-    Diagnostic& report(Severity severity, std::string_view code, SourceLocation location, std::string message);
+    Diagnostic& report(Severity severity, std::string_view code, SourceLocation location,
+                       std::string message);
     Diagnostic& error(std::string_view code, SourceLocation location, std::string message) {
         return report(Severity::Error, code, std::move(location), std::move(message));
     }
@@ -53,7 +54,8 @@ private:
     std::size_t warningCount_ = 0;
 };
 
-// gcc-style rendering: "file:line:col: error[CODE]: message", notes indented below, so editors can jump to them.
+// gcc-style rendering: "file:line:col: error[CODE]: message", notes indented below, so editors can jump to
+// them.
 std::string formatDiagnostic(const Diagnostic& d);
 std::string formatDiagnostics(const Diagnostics& diags);
 

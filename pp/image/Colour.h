@@ -1,5 +1,5 @@
-// The sRGB transfer functions (IEC 61966-2-1, piecewise, not the 2.2 power), in float and double. The GPU side
-// implements the same curves in shaders/common/colour.glsl; tests hold the two together.
+// The sRGB transfer functions (IEC 61966-2-1, piecewise, not the 2.2 power), in float and double. The GPU
+// side implements the same curves in shaders/common/colour.glsl; tests hold the two together.
 #pragma once
 
 namespace ppfx::image {

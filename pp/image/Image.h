@@ -18,7 +18,8 @@ std::size_t bytesPerChannel(PixelType t);
 const char* pixelTypeName(PixelType t); // "uint8", "uint16", "half", "float"
 bool isFloat(PixelType t);
 
-// A tightly packed, interleaved image. Rows are stored top-down (row 0 is the top of the picture), as in files.
+// A tightly packed, interleaved image. Rows are stored top-down (row 0 is the top of the picture), as in
+// files.
 struct Image {
     int width = 0;
     int height = 0;

@@ -1,6 +1,7 @@
-// Image files through OpenImageIO: reading in the file's native pixel type (no float conversion on the CPU, which
-// costs 300-450 ms per 4K image), and writing atomically (a temporary file in the same folder, then a rename), so a
-// crash or a failed encode never leaves a truncated output and never touches an existing file until success.
+// Image files through OpenImageIO: reading in the file's native pixel type (no float conversion on the CPU,
+// which costs 300-450 ms per 4K image), and writing atomically (a temporary file in the same folder, then a
+// rename), so a crash or a failed encode never leaves a truncated output and never touches an existing file
+// until success.
 #pragma once
 
 #include "base/Diagnostic.h"
@@ -13,19 +14,19 @@ namespace ppfx::image {
 
 // Diagnostic codes of this stage (listed in docs/formats.md):
 //   PPI001 cannot open or read the file     PPI002 the file is corrupt or truncated
-//   PPI003 unsupported content (channel count, zero size, more than 4 channels are reduced to RGBA: warning PPI006)
-//   PPI004 cannot write the output           PPI005 unknown or unsupported file extension
-//   PPI006 (warning) extra channels dropped
+//   PPI003 unsupported content (channel count, zero size, more than 4 channels are reduced to RGBA: warning
+//   PPI006) PPI004 cannot write the output           PPI005 unknown or unsupported file extension PPI006
+//   (warning) extra channels dropped
 
 struct ReadOptions {
-    // When true, an 8/16-bit file is taken as linear instead of sRGB (and a float file as sRGB): the override of
-    // the automatic rule "integer files are sRGB, float files are linear".
+    // When true, an 8/16-bit file is taken as linear instead of sRGB (and a float file as sRGB): the override
+    // of the automatic rule "integer files are sRGB, float files are linear".
     bool invertEncodingGuess = false;
 };
 
-// Reads the first subimage at its top mip level. 8-bit files give U8, 16-bit U16, half EXR F16, everything else
-// (float EXR, Radiance HDR, float TIFF, 32-bit integer) F32. Channels beyond 4 are dropped with warning PPI006.
-// The encoding is Srgb for integer types and Linear for float types (see ReadOptions).
+// Reads the first subimage at its top mip level. 8-bit files give U8, 16-bit U16, half EXR F16, everything
+// else (float EXR, Radiance HDR, float TIFF, 32-bit integer) F32. Channels beyond 4 are dropped with warning
+// PPI006. The encoding is Srgb for integer types and Linear for float types (see ReadOptions).
 std::optional<Image> readImage(const std::string& path, Diagnostics& diags, const ReadOptions& options = {});
 
 struct WriteOptions {
@@ -38,15 +39,17 @@ struct WriteOptions {
 // True for the extensions ppfx reads and writes: png, jpg/jpeg, exr, hdr, tif/tiff (case-insensitive).
 bool isSupportedExtension(const std::string& path);
 
-// The pixel type written when the user asks for none: PNG U16 if the input was 16-bit else U8; JPEG U8 (and U8
-// for any request, JPEG has no other); EXR F16 unless the input was F32; HDR F32 (RGBE); TIFF the input's type.
+// The pixel type written when the user asks for none: PNG U16 if the input was 16-bit else U8; JPEG U8 (and
+// U8 for any request, JPEG has no other); EXR F16 unless the input was F32; HDR F32 (RGBE); TIFF the input's
+// type.
 PixelType defaultOutputType(const std::string& path, PixelType inputType);
 
-// Whether a pixel type can be stored in that file type (JPEG: U8 only; HDR: F32 only; PNG: U8/U16; EXR: F16/F32;
-// TIFF: all four).
+// Whether a pixel type can be stored in that file type (JPEG: U8 only; HDR: F32 only; PNG: U8/U16; EXR:
+// F16/F32; TIFF: all four).
 bool fileSupportsType(const std::string& path, PixelType type);
 
-// The encoding a file of that type and pixel type stores by convention: float types linear, integer types sRGB.
+// The encoding a file of that type and pixel type stores by convention: float types linear, integer types
+// sRGB.
 Encoding fileEncoding(PixelType type);
 
 // Whether the file format can store an alpha channel (JPEG and HDR cannot).
@@ -54,7 +57,8 @@ bool fileSupportsAlpha(const std::string& path);
 
 // Writes img (whose type must satisfy fileSupportsType) to path atomically. On any failure: reports PPI004 or
 // PPI005, removes the temporary file, leaves path as it was, returns false.
-bool writeImageAtomic(const Image& img, const std::string& path, Diagnostics& diags, const WriteOptions& options = {});
+bool writeImageAtomic(const Image& img, const std::string& path, Diagnostics& diags,
+                      const WriteOptions& options = {});
 
 // True when both name the same existing file (hard links and symlinks included), or the same path when output
 // does not exist yet.

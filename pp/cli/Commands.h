@@ -1,0 +1,33 @@
+// The ppfx subcommands. Each registers its options on a CLI11 subcommand and returns the process exit code.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+namespace ppfx::cli {
+
+// Exit codes (docs/cli.md): 0 success, 1 errors in the inputs (diagnostics printed), 2 command-line usage,
+// 3 no usable GPU context.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitErrors = 1;
+inline constexpr int kExitUsage = 2;
+inline constexpr int kExitNoGpu = 3;
+
+struct CommonOptions {
+    std::vector<std::string> dataDirs; // --data-dir (repeatable): extra roots with materials/ and shaders/
+    std::string egl = "auto";          // --egl auto|surfaceless|device
+};
+
+void addCommonOptions(CLI::App& cmd, CommonOptions& o);
+
+struct Command {
+    CLI::App* app = nullptr;
+    std::function<int()> run;
+};
+
+Command addCheckCommand(CLI::App& root, CommonOptions& common);
+Command addApplyCommand(CLI::App& root, CommonOptions& common);
+Command addExplainCommand(CLI::App& root, CommonOptions& common);
+
+} // namespace ppfx::cli

@@ -1,0 +1,260 @@
+// ppfx explain CHAIN.pp [--size WxH] [--json]: the resolved chain, step by step: material, shader, defines,
+// target size and format, bound inputs, and the parameter values after kernels and TargetDimension are
+// filled.
+#include "cli/Support.h"
+#include "gpu/ImageTransfer.h"
+#include "runtime/ChainInstance.h"
+#include "runtime/ChainLoader.h"
+
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+namespace ppfx::cli {
+
+namespace {
+
+struct ExplainOptions {
+    std::vector<std::string> chains;
+    std::string size = "1920x1080";
+    std::vector<std::string> sets;
+    bool json = false;
+    bool noGpu = false;
+    double time = 0.0;
+    std::string inputSpace = "srgb";
+};
+
+std::string numbers(const std::vector<double>& v) {
+    std::string s;
+    for (double d : v) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.9g", d);
+        s += (s.empty() ? "" : " ") + std::string(buf);
+    }
+    return s;
+}
+
+const char* targetName(const plan::Step& s) {
+    switch (s.targetType) {
+    case plan::TargetType::U8:
+        return "RGBA8 (output)";
+    case plan::TargetType::U16:
+        return "RGBA16 (output)";
+    case plan::TargetType::F16:
+        return "RGBA16F (output)";
+    case plan::TargetType::F32:
+        return "RGBA32F (output)";
+    case plan::TargetType::Chain:
+        break;
+    }
+    return format::textureFormatName(s.format);
+}
+
+std::string stepRef(int step) {
+    return step < 0 ? "input image" : "step " + std::to_string(step);
+}
+
+int runExplain(const ExplainOptions& o, const CommonOptions& common) {
+    Diagnostics diags;
+    int w = 0;
+    int h = 0;
+    char x = 0;
+    if (std::sscanf(o.size.c_str(), "%d%c%d", &w, &x, &h) != 3 || (x != 'x' && x != 'X') || w < 1 || h < 1) {
+        diags.error("PPR008", SourceLocation{"--size", 0, 0}, "expected WIDTHxHEIGHT, got '" + o.size + "'");
+        printDiagnostics(diags);
+        return kExitUsage;
+    }
+    std::vector<runtime::ParamOverride> overrides;
+    for (const std::string& s : o.sets) {
+        runtime::ParamOverride po;
+        std::string problem;
+        if (runtime::parseOverride(s, po, problem)) {
+            overrides.push_back(po);
+        } else {
+            diags.error("PPR007", SourceLocation{"--set", 0, 0}, problem);
+        }
+    }
+    const format::SearchPaths paths = searchPaths(common);
+    const runtime::Registries registries = builtinRegistries();
+    std::optional<runtime::LoadedChain> chain =
+        runtime::loadChains(o.chains, paths, registries, overrides, diags);
+    if (!chain || diags.hasErrors()) {
+        printDiagnostics(diags);
+        return kExitErrors;
+    }
+    const image::Encoding enc = o.inputSpace == "linear" ? image::Encoding::Linear : image::Encoding::Srgb;
+    plan::PlanOptions po;
+    po.outputSpace = enc == image::Encoding::Srgb ? plan::Space::Srgb : plan::Space::Linear;
+    po.outputType = enc == image::Encoding::Srgb ? image::PixelType::U8 : image::PixelType::F16;
+
+    std::unique_ptr<gpu::EglContext> context;
+    std::unique_ptr<runtime::ChainInstance> inst;
+    plan::ChainPlan thePlan;
+    std::vector<runtime::PassReport> reports;
+    bool gpuUsed = false;
+    if (!o.noGpu) {
+        context = makeContext(common, diags);
+        if (!context) {
+            printDiagnostics(diags);
+            return kExitNoGpu;
+        }
+        inst = runtime::ChainInstance::create(*chain, registries, paths, 0, diags);
+        if (!inst || !inst->prepare(w, h, enc, po, diags)) {
+            printDiagnostics(diags);
+            return kExitErrors;
+        }
+        image::Image black = image::Image::allocate(
+            w, h, 4, enc == image::Encoding::Srgb ? image::PixelType::U8 : image::PixelType::F16, enc);
+        gpu::TextureHandle tex = gpu::uploadImage(black);
+        runtime::FrameTime ft;
+        ft.time = o.time;
+        inst->render(tex.get(), ft, diags);
+        thePlan = inst->plan();
+        reports = inst->reports();
+        gpuUsed = true;
+    } else {
+        std::optional<plan::ChainPlan> p = plan::planChain(*chain, w, h, enc, po, diags);
+        if (!p) {
+            printDiagnostics(diags);
+            return kExitErrors;
+        }
+        thePlan = *p;
+    }
+    const runtime::LoadedChain& lc = inst ? inst->chain() : *chain;
+
+    nlohmann::json j;
+    j["chains"] = o.chains;
+    j["input"] = {{"width", w}, {"height", h}, {"space", plan::spaceName(thePlan.inputSpace)}};
+    j["output"] = {
+        {"width", thePlan.outputWidth}, {"height", thePlan.outputHeight}, {"step", thePlan.outputStep}};
+    j["gpu"] = gpuUsed ? nlohmann::json(context->renderer()) : nlohmann::json(nullptr);
+    nlohmann::json steps = nlohmann::json::array();
+    for (std::size_t i = 0; i < thePlan.steps.size(); ++i) {
+        const plan::Step& s = thePlan.steps[i];
+        nlohmann::json js;
+        js["index"] = i;
+        js["kind"] = plan::stepKindName(s.kind);
+        js["target"] = {{"width", s.width},
+                        {"height", s.height},
+                        {"format", targetName(s)},
+                        {"slot", s.slot},
+                        {"texture", s.rectOutput ? "rectangle" : "2d"}};
+        js["space"] = plan::spaceName(s.space);
+        if (s.kind != plan::StepKind::Pass) {
+            js["from"] = stepRef(s.source);
+            js["conversion"] = std::string(plan::spaceName(s.fromSpace)) + " -> " + plan::spaceName(s.space);
+        } else {
+            const runtime::LoadedPass& p = lc.passes[static_cast<std::size_t>(s.pass)];
+            js["pass"] = s.pass;
+            js["name"] = p.name();
+            js["chain"] = p.chainPath;
+            js["material"] = p.def.materialPath;
+            js["class"] = p.def.className;
+            js["fragment_shader"] = p.material->shader.fragment;
+            js["vertex_shader"] = p.material->shader.vertex.empty() ? "built-in" : p.material->shader.vertex;
+            nlohmann::json defs = nlohmann::json::object();
+            for (const auto& [k, v] : p.material->shader.defines) {
+                defs[k] = v;
+            }
+            js["defines"] = defs;
+            js["scale"] = {s.scaleX, s.scaleY};
+            nlohmann::json inputs = nlohmann::json::object();
+            nlohmann::json params = nlohmann::json::object();
+            if (gpuUsed) {
+                const runtime::PassReport& r = reports[static_cast<std::size_t>(s.pass)];
+                for (const auto& [k, v] : r.textures) {
+                    inputs[k] = v;
+                }
+                for (const auto& [k, v] : r.uniforms) {
+                    params[k] = v;
+                }
+                js["sampler"] = {{"SourceColor", r.sourceRect ? "sampler2DRect" : "sampler2D"},
+                                 {"SceneColor", r.sceneRect ? "sampler2DRect" : "sampler2D"}};
+            } else {
+                inputs["SourceColor"] = stepRef(s.source);
+                inputs["SceneColor"] = stepRef(s.scene);
+                for (const auto& [k, v] : p.params.all()) {
+                    if (v.type != format::ParamType::Texture) {
+                        params[k] = v.values;
+                    }
+                }
+            }
+            js["inputs"] = inputs;
+            js["parameters"] = params;
+        }
+        steps.push_back(js);
+    }
+    j["steps"] = steps;
+    j["targets"] = {{"count", thePlan.slots.size()}, {"bytes", thePlan.targetBytes()}};
+    if (o.json) {
+        std::cout << j.dump(2) << "\n";
+        printDiagnostics(diags);
+        return kExitOk;
+    }
+    std::cout << "input " << w << "x" << h << " (" << plan::spaceName(thePlan.inputSpace) << ") -> output "
+              << thePlan.outputWidth << "x" << thePlan.outputHeight << "\n";
+    if (gpuUsed) {
+        std::cout << "gpu: " << context->renderer() << " (EGL " << context->platformName() << ")\n";
+    }
+    for (const nlohmann::json& js : steps) {
+        const auto& t = js["target"];
+        std::cout << "\nstep " << js["index"].get<int>() << ": " << js["kind"].get<std::string>();
+        if (js.contains("name")) {
+            std::cout << " " << js["name"].get<std::string>();
+            if (!js["class"].get<std::string>().empty()) {
+                std::cout << " (class " << js["class"].get<std::string>() << ")";
+            }
+        }
+        std::cout << "\n  target: " << t["width"].get<int>() << "x" << t["height"].get<int>() << " "
+                  << t["format"].get<std::string>() << ", " << js["space"].get<std::string>() << ", slot "
+                  << t["slot"].get<int>() << " (" << t["texture"].get<std::string>() << ")\n";
+        if (!js.contains("name")) {
+            std::cout << "  reads: " << js["from"].get<std::string>() << ", converts "
+                      << js["conversion"].get<std::string>() << "\n";
+            continue;
+        }
+        std::cout << "  material: " << js["material"].get<std::string>() << "\n";
+        std::cout << "  fragment shader: " << js["fragment_shader"].get<std::string>() << "\n";
+        std::cout << "  vertex shader: " << js["vertex_shader"].get<std::string>() << "\n";
+        if (!js["defines"].empty()) {
+            std::cout << "  defines:";
+            for (const auto& [k, v] : js["defines"].items()) {
+                std::cout << " " << k << "=" << v.get<std::string>();
+            }
+            std::cout << "\n";
+        }
+        for (const auto& [k, v] : js["inputs"].items()) {
+            std::cout << "  input " << k << " <- " << v.get<std::string>() << "\n";
+        }
+        for (const auto& [k, v] : js["parameters"].items()) {
+            std::cout << "  " << k << " = " << numbers(v.get<std::vector<double>>()) << "\n";
+        }
+    }
+    std::cout << "\n"
+              << thePlan.slots.size() << " render target(s), "
+              << static_cast<double>(thePlan.targetBytes()) / (1024.0 * 1024.0) << " MiB\n";
+    printDiagnostics(diags);
+    return kExitOk;
+}
+
+} // namespace
+
+Command addExplainCommand(CLI::App& root, CommonOptions& common) {
+    auto o = std::make_shared<ExplainOptions>();
+    CLI::App* cmd =
+        root.add_subcommand("explain", "show how a chain resolves: passes, shaders, targets, parameters");
+    cmd->add_option("chains", o->chains, "chain files, one after another")->required();
+    cmd->add_option("--size", o->size, "input size WIDTHxHEIGHT (default 1920x1080)");
+    cmd->add_option("--set", o->sets, "override a parameter: MATERIAL.PARAM=VALUE or PASSINDEX.PARAM=VALUE");
+    cmd->add_option("--time", o->time, "clock time in seconds (for animated parameters)");
+    cmd->add_option("--input-space", o->inputSpace,
+                    "encoding of the input: srgb (8-bit files) or linear (EXR/HDR)")
+        ->check(CLI::IsMember({"srgb", "linear"}));
+    cmd->add_flag("--json", o->json, "print JSON");
+    cmd->add_flag("--no-gpu", o->noGpu,
+                  "plan only, without a GL context (TexelKernel and samplers unresolved)");
+    addCommonOptions(*cmd, common);
+    return {cmd, [o, &common] { return runExplain(*o, common); }};
+}
+
+} // namespace ppfx::cli

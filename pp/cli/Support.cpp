@@ -1,0 +1,43 @@
+#include "cli/Support.h"
+
+#include "classes/Builtins.h"
+
+#include <iostream>
+
+namespace ppfx::cli {
+
+void addCommonOptions(CLI::App& cmd, CommonOptions& o) {
+    cmd.add_option("--data-dir", o.dataDirs,
+                   "extra data folder holding materials/ and shaders/ (searched before the built-in one)");
+    cmd.add_option("--egl", o.egl,
+                   "EGL platform: auto (a GPU device if present, else surfaceless), surfaceless, device")
+        ->check(CLI::IsMember({"auto", "surfaceless", "device"}));
+}
+
+format::SearchPaths searchPaths(const CommonOptions& o) {
+    format::SearchPaths p;
+    for (const std::string& d : o.dataDirs) {
+        p.append(format::SearchPaths::forDataDir(d));
+    }
+    p.append(format::SearchPaths::defaults());
+    return p;
+}
+
+runtime::Registries builtinRegistries() {
+    runtime::Registries r;
+    effects::registerBuiltins(r);
+    return r;
+}
+
+void printDiagnostics(const Diagnostics& d) {
+    std::cerr << formatDiagnostics(d);
+}
+
+std::unique_ptr<gpu::EglContext> makeContext(const CommonOptions& o, Diagnostics& diags) {
+    gpu::ContextOptions co;
+    bool ok = false;
+    co.platform = gpu::eglPlatformFromName(o.egl, ok);
+    return gpu::EglContext::create(co, diags);
+}
+
+} // namespace ppfx::cli

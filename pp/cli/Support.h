@@ -1,0 +1,21 @@
+// Pieces every subcommand uses: search paths from the options, the registries, printing diagnostics, a
+// context.
+#pragma once
+
+#include "base/Diagnostic.h"
+#include "cli/Commands.h"
+#include "format/SearchPaths.h"
+#include "gpu/EglContext.h"
+#include "runtime/Registries.h"
+
+#include <memory>
+
+namespace ppfx::cli {
+
+format::SearchPaths searchPaths(const CommonOptions& o);
+runtime::Registries builtinRegistries();
+// Prints diagnostics to stderr, gcc-style.
+void printDiagnostics(const Diagnostics& d);
+std::unique_ptr<gpu::EglContext> makeContext(const CommonOptions& o, Diagnostics& diags);
+
+} // namespace ppfx::cli

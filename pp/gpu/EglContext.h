@@ -1,0 +1,48 @@
+// A headless OpenGL 4.5 core context through EGL: Mesa's surfaceless platform (llvmpipe on CPU machines) or
+// the EGL device platform (NVIDIA servers, no X). The context is current on the creating thread for its
+// lifetime.
+#pragma once
+
+#include "base/Diagnostic.h"
+
+#include <memory>
+#include <string>
+
+namespace ppfx::gpu {
+
+enum class EglPlatform {
+    Auto,        // device if an EGL device with a non-software driver exists, else surfaceless
+    Surfaceless, // EGL_MESA_platform_surfaceless
+    Device,      // EGL_EXT_platform_device (first device, or PPFX_EGL_DEVICE=index)
+};
+
+struct ContextOptions {
+    EglPlatform platform = EglPlatform::Auto; // PPFX_EGL_PLATFORM=surfaceless|device overrides Auto
+    int deviceIndex = -1;                     // -1: first usable device
+    bool debug = false;                       // KHR_debug context, messages become diagnostics
+};
+
+class EglContext {
+public:
+    // Reports PPG001 (no EGL / no display), PPG002 (no 4.5 core context) on failure.
+    static std::unique_ptr<EglContext> create(const ContextOptions& options, Diagnostics& diags);
+    ~EglContext();
+    EglContext(const EglContext&) = delete;
+    EglContext& operator=(const EglContext&) = delete;
+
+    void makeCurrent() const;
+    [[nodiscard]] const std::string& platformName() const { return platformName_; }
+    [[nodiscard]] std::string renderer() const; // GL_RENDERER
+    [[nodiscard]] int maxTextureSize() const { return maxTextureSize_; }
+
+private:
+    EglContext() = default;
+    void* display_ = nullptr;
+    void* context_ = nullptr;
+    std::string platformName_;
+    int maxTextureSize_ = 0;
+};
+
+EglPlatform eglPlatformFromName(const std::string& name, bool& ok);
+
+} // namespace ppfx::gpu

@@ -1,0 +1,245 @@
+#include "plan/ChainPlan.h"
+
+#include "format/BuiltinNames.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ppfx::plan {
+
+const char* spaceName(Space s) {
+    return s == Space::Srgb ? "srgb" : "linear";
+}
+
+Space workingSpace(format::TextureFormat f) {
+    return format::isFloatFormat(f) ? Space::Linear : Space::Srgb;
+}
+
+const char* stepKindName(StepKind k) {
+    switch (k) {
+    case StepKind::Ingest:
+        return "ingest";
+    case StepKind::Convert:
+        return "convert";
+    case StepKind::Pass:
+        return "pass";
+    case StepKind::Egress:
+        return "egress";
+    }
+    return "pass";
+}
+
+double passScale(const runtime::ParameterBlock& params, bool y) {
+    const std::string a(y ? builtin::ScaleY : builtin::ScaleX);
+    const std::string b(y ? builtin::fScaleY : builtin::fScaleX);
+    if (params.has(a)) {
+        return params.scalar(a, 1.0);
+    }
+    return params.scalar(b, 1.0);
+}
+
+int scaledSize(int base, double cumulativeScale) {
+    const double exact = static_cast<double>(base) * cumulativeScale;
+    const double nearest = std::round(exact);
+    const double v = std::fabs(exact - nearest) < 1e-6 * std::max(1.0, nearest) ? nearest : std::ceil(exact);
+    if (!(v >= 1.0)) {
+        return 1;
+    }
+    return v > 2147483647.0 ? 2147483647 : static_cast<int>(v);
+}
+
+std::size_t ChainPlan::targetBytes() const {
+    std::size_t total = 0;
+    for (const Slot& s : slots) {
+        std::size_t bpp = 4;
+        switch (s.targetType) {
+        case TargetType::Chain:
+            bpp = static_cast<std::size_t>(format::targetBytesPerPixel(s.format));
+            break;
+        case TargetType::U8:
+            bpp = 4;
+            break;
+        case TargetType::U16:
+        case TargetType::F16:
+            bpp = 8;
+            break;
+        case TargetType::F32:
+            bpp = 16;
+            break;
+        }
+        total += static_cast<std::size_t>(s.width) * static_cast<std::size_t>(s.height) * bpp;
+    }
+    return total;
+}
+
+std::optional<ChainPlan> planChain(const runtime::LoadedChain& chain, int width, int height,
+                                   image::Encoding inputEncoding, const PlanOptions& options,
+                                   Diagnostics& diags) {
+    ChainPlan plan;
+    plan.inputWidth = width;
+    plan.inputHeight = height;
+    plan.inputSpace =
+        options.inputSpace.value_or(inputEncoding == image::Encoding::Srgb ? Space::Srgb : Space::Linear);
+
+    std::vector<Step>& steps = plan.steps;
+    // SceneColor per working space: the raw input where the spaces agree, else one Ingest step.
+    int sceneSrgb = plan.inputSpace == Space::Srgb ? -1 : -2;
+    int sceneLinear = plan.inputSpace == Space::Linear ? -1 : -2;
+    for (const runtime::LoadedPass& p : chain.passes) {
+        const Space s = workingSpace(p.format);
+        int& scene = s == Space::Srgb ? sceneSrgb : sceneLinear;
+        if (scene == -2) {
+            Step in;
+            in.kind = StepKind::Ingest;
+            in.width = width;
+            in.height = height;
+            in.format = p.format;
+            in.space = s;
+            in.fromSpace = plan.inputSpace;
+            scene = static_cast<int>(steps.size());
+            steps.push_back(in);
+        }
+    }
+
+    int current = -1; // step holding the image so far (-1: the input)
+    Space currentSpace = plan.inputSpace;
+    int curW = width;
+    int curH = height;
+    double cumX = 1.0;
+    double cumY = 1.0;
+    bool ok = true;
+    for (std::size_t i = 0; i < chain.passes.size(); ++i) {
+        const runtime::LoadedPass& p = chain.passes[i];
+        const Space s = workingSpace(p.format);
+        const int scene = s == Space::Srgb ? sceneSrgb : sceneLinear;
+        int source = current;
+        if (currentSpace != s) {
+            if (current == -1) {
+                source = scene; // the input already converted for SceneColor serves as the first source too
+            } else {
+                Step cv;
+                cv.kind = StepKind::Convert;
+                cv.width = curW;
+                cv.height = curH;
+                cv.format = p.format;
+                cv.space = s;
+                cv.fromSpace = currentSpace;
+                cv.source = current;
+                cv.scene = scene;
+                source = static_cast<int>(steps.size());
+                steps.push_back(cv);
+            }
+        }
+        Step st;
+        st.kind = StepKind::Pass;
+        st.pass = static_cast<int>(i);
+        st.scaleX = passScale(p.params, false);
+        st.scaleY = passScale(p.params, true);
+        cumX *= st.scaleX;
+        cumY *= st.scaleY;
+        st.width = scaledSize(width, cumX);
+        st.height = scaledSize(height, cumY);
+        st.format = p.format;
+        st.space = s;
+        st.fromSpace = s;
+        st.source = source;
+        st.scene = scene;
+        if (st.width > options.maxTargetSize || st.height > options.maxTargetSize) {
+            diags.error("PPR006", p.def.location,
+                        "pass " + std::to_string(i) + " (" + p.name() + ") needs a " +
+                            std::to_string(st.width) + "x" + std::to_string(st.height) +
+                            " target, above the GPU limit of " + std::to_string(options.maxTargetSize));
+            ok = false;
+        }
+        current = static_cast<int>(steps.size());
+        currentSpace = s;
+        curW = st.width;
+        curH = st.height;
+        steps.push_back(st);
+    }
+    if (!ok) {
+        return std::nullopt;
+    }
+    // The readback reads the output type; a step is needed where the space differs, or where the final image
+    // is still the raw input of another type (no passes at all).
+    const bool needEgress = currentSpace != options.outputSpace;
+    if (needEgress) {
+        Step eg;
+        eg.kind = StepKind::Egress;
+        eg.width = curW;
+        eg.height = curH;
+        eg.format = current >= 0 ? steps[static_cast<std::size_t>(current)].format
+                                 : format::TextureFormat::R32G32B32A32F;
+        switch (options.outputType) {
+        case image::PixelType::U8:
+            eg.targetType = TargetType::U8;
+            break;
+        case image::PixelType::U16:
+            eg.targetType = TargetType::U16;
+            break;
+        case image::PixelType::F16:
+            eg.targetType = TargetType::F16;
+            break;
+        case image::PixelType::F32:
+            eg.targetType = TargetType::F32;
+            break;
+        }
+        eg.space = options.outputSpace;
+        eg.fromSpace = currentSpace;
+        eg.source = current;
+        eg.scene = current;
+        current = static_cast<int>(steps.size());
+        steps.push_back(eg);
+    }
+    plan.outputStep = current;
+    plan.outputWidth = curW;
+    plan.outputHeight = curH;
+
+    // Liveness: an output lives until the last step that reads it; the final output until the readback.
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        for (int r : {steps[i].source, steps[i].scene}) {
+            if (r >= 0) {
+                steps[static_cast<std::size_t>(r)].lastUse =
+                    std::max(steps[static_cast<std::size_t>(r)].lastUse, static_cast<int>(i));
+            }
+        }
+    }
+    if (current >= 0) {
+        steps[static_cast<std::size_t>(current)].lastUse = static_cast<int>(steps.size());
+    }
+    // A pass output is sampled by exactly one step, the next one; its texture target follows that reader.
+    for (std::size_t i = 0; i + 1 < steps.size(); ++i) {
+        const Step& next = steps[i + 1];
+        if (next.source == static_cast<int>(i) && next.kind == StepKind::Pass &&
+            static_cast<std::size_t>(next.pass) < options.sampling.size()) {
+            steps[i].rectOutput = options.sampling[static_cast<std::size_t>(next.pass)].sourceRect;
+        }
+    }
+    // Slots: reuse a free target of the same size and format; a target is free once its owner's last reader
+    // ran.
+    std::vector<int> owner; // slot -> step whose output it holds
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        Step& st = steps[i];
+        int chosen = -1;
+        for (std::size_t s = 0; s < plan.slots.size(); ++s) {
+            const Slot& sl = plan.slots[s];
+            const Step& holder = steps[static_cast<std::size_t>(owner[s])];
+            const bool free = holder.lastUse < static_cast<int>(i);
+            if (free && sl.width == st.width && sl.height == st.height && sl.format == st.format &&
+                sl.targetType == st.targetType && sl.rect == st.rectOutput) {
+                chosen = static_cast<int>(s);
+                break;
+            }
+        }
+        if (chosen < 0) {
+            chosen = static_cast<int>(plan.slots.size());
+            plan.slots.push_back(Slot{st.width, st.height, st.format, st.targetType, st.rectOutput});
+            owner.push_back(static_cast<int>(i));
+        }
+        owner[static_cast<std::size_t>(chosen)] = static_cast<int>(i);
+        st.slot = chosen;
+    }
+    return plan;
+}
+
+} // namespace ppfx::plan

@@ -1,0 +1,98 @@
+// Plan stage: sizes, formats, colour spaces, conversions and render-target slots of a loaded chain for one
+// input size, decided without a GPU. The instance only carries the plan out; tests check plans directly.
+#pragma once
+
+#include "format/TextureFormat.h"
+#include "image/Image.h"
+#include "runtime/ChainLoader.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ppfx::plan {
+
+// What the numbers in a texture mean: display-encoded (sRGB) values or linear light.
+enum class Space { Srgb, Linear };
+const char* spaceName(Space s);
+
+// The working space of a chain format (SPEC §4): 8-bit formats process the stored (sRGB) values, as the
+// original and ImageMagick do; float formats work in linear light.
+Space workingSpace(format::TextureFormat f);
+
+enum class StepKind {
+    Ingest,  // the input image converted into a working space, to serve as SceneColor there
+    Convert, // a pass output converted into the next pass's working space
+    Pass,    // a material pass
+    Egress,  // the final image converted into the output file's encoding and type
+};
+const char* stepKindName(StepKind k);
+
+// The render target format of an Egress step, by output pixel type.
+enum class TargetType { Chain, U8, U16, F16, F32 };
+
+struct Step {
+    StepKind kind = StepKind::Pass;
+    int pass = -1; // index into LoadedChain::passes for Pass steps
+    int width = 0;
+    int height = 0;
+    format::TextureFormat format = format::TextureFormat::R8G8B8; // chain format of the target
+    TargetType targetType = TargetType::Chain; // Egress steps write the output type directly
+    Space space = Space::Srgb;                 // space of the values this step writes
+    Space fromSpace = Space::Srgb;             // Ingest/Convert/Egress: space of what it reads
+    int source = -1;                           // step whose output is SourceColor; -1 = the uploaded input
+    int scene = -1;                            // step whose output is SceneColor;  -1 = the uploaded input
+    int slot = -1;                             // render target slot written
+    int lastUse = -1;                          // last step reading this output (the final step: the readback)
+    double scaleX = 1.0;                       // this pass's own ScaleX/ScaleY
+    double scaleY = 1.0;
+    bool rectOutput = false; // the next step samples this output through a sampler2DRect
+};
+
+struct Slot {
+    int width = 0;
+    int height = 0;
+    format::TextureFormat format = format::TextureFormat::R8G8B8;
+    TargetType targetType = TargetType::Chain;
+    bool rect = false;
+};
+
+// How a pass's shader samples its inputs, known once its program is compiled (sampler2DRect or sampler2D).
+struct PassSampling {
+    bool sourceRect = false;
+    bool sceneRect = false;
+};
+
+struct PlanOptions {
+    std::optional<Space> inputSpace; // default: sRGB for integer inputs, linear for float ones
+    Space outputSpace = Space::Srgb; // the output file's encoding
+    image::PixelType outputType = image::PixelType::U8;
+    int maxTargetSize = 16384;          // the GPU's limit (the instance passes the real one)
+    std::vector<PassSampling> sampling; // per pass; missing entries mean sampler2D
+};
+
+struct ChainPlan {
+    int inputWidth = 0;
+    int inputHeight = 0;
+    Space inputSpace = Space::Srgb;
+    std::vector<Step> steps;
+    std::vector<Slot> slots;
+    int outputStep = -1; // -1: the output is the input itself (no step)
+    int outputWidth = 0;
+    int outputHeight = 0;
+    [[nodiscard]] std::size_t targetBytes() const; // GPU memory of all slots
+};
+
+// Reports PPR006 (a target larger than maxTargetSize) and returns nothing on error.
+std::optional<ChainPlan> planChain(const runtime::LoadedChain& chain, int width, int height,
+                                   image::Encoding inputEncoding, const PlanOptions& options,
+                                   Diagnostics& diags);
+
+// The scale annotations of a pass (ScaleX/ScaleY, or fScaleX/fScaleY), 1 when absent.
+double passScale(const runtime::ParameterBlock& params, bool y);
+
+// Size of a scaled target: ceil(base * scale) (so a down-scaled target still covers its whole source),
+// at least 1; values within 1e-6 of an integer snap to it so 1/3 * 3 returns to the original size.
+int scaledSize(int base, double cumulativeScale);
+
+} // namespace ppfx::plan

@@ -1,0 +1,614 @@
+#include "runtime/ChainInstance.h"
+
+#include "format/BuiltinNames.h"
+#include "gpu/ImageTransfer.h"
+#include "image/ImageFile.h"
+#include "shader/ShaderSource.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+namespace ppfx::runtime {
+
+namespace {
+
+constexpr GLuint kSourceUnit = 0;
+constexpr GLuint kSceneUnit = 1;
+constexpr GLuint kFirstTextureUnit = 2;
+
+int glComponents(GLenum t) {
+    switch (t) {
+    case GL_FLOAT:
+    case GL_INT:
+    case GL_BOOL:
+    case GL_UNSIGNED_INT:
+        return 1;
+    case GL_FLOAT_VEC2:
+    case GL_INT_VEC2:
+    case GL_BOOL_VEC2:
+        return 2;
+    case GL_FLOAT_VEC3:
+    case GL_INT_VEC3:
+    case GL_BOOL_VEC3:
+        return 3;
+    case GL_FLOAT_VEC4:
+    case GL_INT_VEC4:
+    case GL_BOOL_VEC4:
+        return 4;
+    case GL_FLOAT_MAT3:
+        return 9;
+    case GL_FLOAT_MAT4:
+        return 16;
+    default:
+        return 0;
+    }
+}
+
+bool glIsIntegerType(GLenum t) {
+    return t == GL_INT || t == GL_INT_VEC2 || t == GL_INT_VEC3 || t == GL_INT_VEC4 || t == GL_BOOL ||
+           t == GL_BOOL_VEC2 || t == GL_BOOL_VEC3 || t == GL_BOOL_VEC4 || t == GL_UNSIGNED_INT;
+}
+
+void setUniform(GLuint prog, const gpu::UniformInfo& u, const std::vector<double>& v) {
+    const GLint l = u.location;
+    if (l < 0) {
+        return;
+    }
+    auto f = [&](std::size_t i) { return i < v.size() ? static_cast<float>(v[i]) : 0.0f; };
+    auto n = [&](std::size_t i) { return i < v.size() ? static_cast<GLint>(v[i]) : 0; };
+    switch (u.type) {
+    case GL_FLOAT:
+        glProgramUniform1f(prog, l, f(0));
+        break;
+    case GL_FLOAT_VEC2:
+        glProgramUniform2f(prog, l, f(0), f(1));
+        break;
+    case GL_FLOAT_VEC3:
+        glProgramUniform3f(prog, l, f(0), f(1), f(2));
+        break;
+    case GL_FLOAT_VEC4:
+        glProgramUniform4f(prog, l, f(0), f(1), f(2), f(3));
+        break;
+    case GL_INT:
+    case GL_BOOL:
+    case GL_UNSIGNED_INT:
+        glProgramUniform1i(prog, l, n(0));
+        break;
+    case GL_INT_VEC2:
+    case GL_BOOL_VEC2:
+        glProgramUniform2i(prog, l, n(0), n(1));
+        break;
+    case GL_INT_VEC3:
+    case GL_BOOL_VEC3:
+        glProgramUniform3i(prog, l, n(0), n(1), n(2));
+        break;
+    case GL_INT_VEC4:
+    case GL_BOOL_VEC4:
+        glProgramUniform4i(prog, l, n(0), n(1), n(2), n(3));
+        break;
+    case GL_FLOAT_MAT3:
+    case GL_FLOAT_MAT4: {
+        std::vector<float> m(v.size());
+        for (std::size_t i = 0; i < v.size(); ++i) {
+            m[i] = static_cast<float>(v[i]);
+        }
+        // Values are written row by row in .mat files; GL expects columns, hence transpose.
+        if (u.type == GL_FLOAT_MAT3) {
+            glProgramUniformMatrix3fv(prog, l, 1, GL_TRUE, m.data());
+        } else {
+            glProgramUniformMatrix4fv(prog, l, 1, GL_TRUE, m.data());
+        }
+        break;
+    }
+    default:
+        break;
+    }
+}
+
+GLenum targetInternalFormat(const plan::Slot& s) {
+    switch (s.targetType) {
+    case plan::TargetType::U8:
+        return GL_RGBA8;
+    case plan::TargetType::U16:
+        return GL_RGBA16;
+    case plan::TargetType::F16:
+        return GL_RGBA16F;
+    case plan::TargetType::F32:
+        return GL_RGBA32F;
+    case plan::TargetType::Chain:
+        break;
+    }
+    switch (s.format) {
+    case format::TextureFormat::R8G8B8:
+    case format::TextureFormat::R8G8B8A8:
+        return GL_RGBA8;
+    case format::TextureFormat::R16G16B16A16F:
+        return GL_RGBA16F;
+    case format::TextureFormat::R32G32B32A32F:
+        return GL_RGBA32F;
+    }
+    return GL_RGBA8;
+}
+
+struct BoundTexture {
+    std::string name;
+    gpu::TextureHandle texture;
+    GLenum target = GL_TEXTURE_2D;
+    format::TextureSource source;
+    GLint location = -1;
+    GLuint unit = 0;
+};
+
+struct PassGpu {
+    gpu::Program program;
+    std::unique_ptr<PassController> controller;
+    std::vector<BoundTexture> textures;
+    format::TextureSource
+        sourceSampler; // sampler state of SourceColor (from a <Texture Name="SourceColor"/>)
+    format::TextureSource sceneSampler;
+    bool usesSource = false;
+    bool usesScene = false;
+    bool sourceRect = false;
+    bool sceneRect = false;
+};
+
+struct SlotGpu {
+    gpu::TextureHandle texture;
+    gpu::FramebufferHandle fbo;
+    GLenum target = GL_TEXTURE_2D;
+    GLenum internalFormat = GL_RGBA8;
+};
+
+} // namespace
+
+struct ChainInstance::Impl {
+    const Registries* registries = nullptr;
+    format::SearchPaths paths;
+    std::uint64_t seed = 0;
+    std::vector<PassGpu> passes;
+    std::optional<gpu::Program> convert;
+    gpu::VertexArrayHandle vao;
+    std::vector<SlotGpu> slots;
+    std::map<int, gpu::TextureHandle>
+        rectTwins; // scene textures (step index, -1 = input) copied to RECTANGLE
+    gpu::TextureHandle inputRectTwin;
+    std::map<std::tuple<int, int, bool>, gpu::SamplerHandle> samplers;
+    bool prepared = false;
+
+    GLuint sampler(const format::TextureSource& s, bool rect) {
+        // Rectangle textures accept only clamp addressing.
+        const format::Wrap wrap = rect ? format::Wrap::Clamp : s.wrap;
+        auto key = std::make_tuple(static_cast<int>(s.filter), static_cast<int>(wrap), rect);
+        auto it = samplers.find(key);
+        if (it == samplers.end()) {
+            gpu::SamplerHandle h = gpu::createSampler();
+            const GLint f = s.filter == format::Filter::Nearest ? GL_NEAREST : GL_LINEAR;
+            const GLint w = wrap == format::Wrap::Repeat   ? GL_REPEAT
+                            : wrap == format::Wrap::Mirror ? GL_MIRRORED_REPEAT
+                                                           : GL_CLAMP_TO_EDGE;
+            glSamplerParameteri(h.get(), GL_TEXTURE_MIN_FILTER, f);
+            glSamplerParameteri(h.get(), GL_TEXTURE_MAG_FILTER, f);
+            glSamplerParameteri(h.get(), GL_TEXTURE_WRAP_S, w);
+            glSamplerParameteri(h.get(), GL_TEXTURE_WRAP_T, w);
+            it = samplers.emplace(key, std::move(h)).first;
+        }
+        return it->second.get();
+    }
+};
+
+ChainInstance::ChainInstance(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+ChainInstance::~ChainInstance() = default;
+
+std::unique_ptr<ChainInstance> ChainInstance::create(LoadedChain chain, const Registries& registries,
+                                                     const format::SearchPaths& paths, std::uint64_t seed,
+                                                     Diagnostics& diags) {
+    auto impl = std::make_unique<Impl>();
+    impl->registries = &registries;
+    impl->paths = paths;
+    impl->seed = seed;
+    const std::size_t before = diags.errorCount();
+
+    std::optional<std::string> vertPath =
+        format::resolveFile("common/fullscreen.vert", "", paths.shaderRoots);
+    std::optional<std::string> convPath = format::resolveFile("common/convert.frag", "", paths.shaderRoots);
+    if (!vertPath || !convPath) {
+        diags.error("PPS011", {},
+                    "the built-in shaders (shaders/common/fullscreen.vert, convert.frag) are not in "
+                    "any shader root; set PPFX_DATA_DIR or --data-dir to the ppfx data folder");
+        return nullptr;
+    }
+    // One compiled program per distinct (vertex, fragment, defines): passes sharing a material share it.
+    std::map<std::string, std::size_t> programOf;
+    for (std::size_t i = 0; i < chain.passes.size(); ++i) {
+        LoadedPass& lp = chain.passes[i];
+        const format::ShaderRef& sr = lp.material->shader;
+        const std::string vs = sr.vertex.empty() ? *vertPath : sr.vertex;
+        auto v = shader::preprocessShader(vs, shader::Stage::Vertex, sr.defines, paths, diags, sr.location);
+        auto f = shader::preprocessShader(sr.fragment, shader::Stage::Fragment, sr.defines, paths, diags,
+                                          sr.location);
+        PassGpu pg;
+        if (v && f) {
+            if (auto p = gpu::Program::build(*v, *f, diags)) {
+                pg.program = std::move(*p);
+            }
+        }
+        if (!pg.program.get()) {
+            impl->passes.push_back(std::move(pg));
+            continue;
+        }
+        const gpu::Program& prog = pg.program;
+        if (const gpu::UniformInfo* u = prog.uniform(std::string(builtin::SourceColor))) {
+            pg.usesSource = true;
+            pg.sourceRect = gpu::isRectSampler(u->type);
+            glProgramUniform1i(prog.get(), u->location, static_cast<GLint>(kSourceUnit));
+        }
+        if (const gpu::UniformInfo* u = prog.uniform(std::string(builtin::SceneColor))) {
+            pg.usesScene = true;
+            pg.sceneRect = gpu::isRectSampler(u->type);
+            glProgramUniform1i(prog.get(), u->location, static_cast<GLint>(kSceneUnit));
+        }
+        // Parameters against the program's interface: types must agree; textures get units.
+        GLuint unit = kFirstTextureUnit;
+        for (const auto& [name, value] : lp.params.all()) {
+            const gpu::UniformInfo* u = prog.uniform(name);
+            if (value.type == format::ParamType::Texture) {
+                if (name == builtin::SourceColor) {
+                    pg.sourceSampler = value.texture;
+                    continue;
+                }
+                if (name == builtin::SceneColor) {
+                    pg.sceneSampler = value.texture;
+                    continue;
+                }
+                if (u == nullptr) {
+                    continue; // declared but unused by this shader variant
+                }
+                if (!gpu::isSamplerType(u->type)) {
+                    diags.error("PPS008", value.origin,
+                                "texture parameter '" + name + "' meets a non-sampler uniform (" +
+                                    gpu::glslTypeName(u->type) + ") in the shader");
+                    continue;
+                }
+                BoundTexture bt;
+                bt.name = name;
+                bt.source = value.texture;
+                bt.location = u->location;
+                bt.unit = unit++;
+                bt.target = gpu::isRectSampler(u->type) ? GL_TEXTURE_RECTANGLE : GL_TEXTURE_2D;
+                if (u->type != GL_SAMPLER_2D && u->type != GL_SAMPLER_2D_RECT) {
+                    diags.error("PPS008", value.origin,
+                                "texture parameter '" + name +
+                                    "' must be a sampler2D or sampler2DRect in the shader, found " +
+                                    gpu::glslTypeName(u->type));
+                    continue;
+                }
+                std::optional<image::Image> img;
+                if (!value.texture.generator.empty()) {
+                    const TextureGeneratorInfo* g = registries.textures.find(value.texture.generator);
+                    if (g == nullptr) {
+                        diags.error("PPM013", value.origin,
+                                    "unknown texture generator '" + value.texture.generator + "'");
+                        continue;
+                    }
+                    img = g->generate(value.texture.args, seed, value.origin, diags);
+                } else {
+                    img = image::readImage(value.texture.file, diags);
+                }
+                if (!img) {
+                    continue;
+                }
+                bt.texture = gpu::uploadImage(*img, bt.target);
+                glProgramUniform1i(prog.get(), bt.location, static_cast<GLint>(bt.unit));
+                pg.textures.push_back(std::move(bt));
+                continue;
+            }
+            if (u == nullptr) {
+                continue;
+            }
+            const bool intParam = format::isIntegerType(value.type);
+            if (gpu::isSamplerType(u->type) || glComponents(u->type) != format::componentCount(value.type) ||
+                glIsIntegerType(u->type) != intParam) {
+                diags.error("PPS008", value.origin,
+                            "parameter '" + name + "' is a " + format::paramTypeName(value.type) +
+                                " but the shader declares it as " + gpu::glslTypeName(u->type));
+            }
+        }
+        for (const auto& [uname, info] : prog.uniforms()) {
+            if (!gpu::isSamplerType(info.type) || uname == builtin::SourceColor ||
+                uname == builtin::SceneColor) {
+                continue;
+            }
+            const ParamValue* pv = lp.params.find(uname);
+            if ((pv == nullptr || pv->type != format::ParamType::Texture) &&
+                uname.find('[') == std::string::npos) {
+                diags.error("PPS009", sr.location,
+                            "the shader samples '" + uname +
+                                "' but the material declares no <Texture Name=\"" + uname + "\"> for it");
+            }
+        }
+        if (!lp.def.className.empty()) {
+            if (const PassClassInfo* ci = registries.classes.find(lp.def.className)) {
+                pg.controller = ci->create();
+            }
+        }
+        (void)programOf;
+        impl->passes.push_back(std::move(pg));
+    }
+    {
+        auto v = shader::preprocessShader(*vertPath, shader::Stage::Vertex, {}, paths, diags);
+        auto f = shader::preprocessShader(*convPath, shader::Stage::Fragment, {}, paths, diags);
+        if (v && f) {
+            impl->convert = gpu::Program::build(*v, *f, diags);
+        }
+    }
+    if (diags.errorCount() > before || !impl->convert) {
+        return nullptr;
+    }
+    impl->vao = gpu::createVertexArray();
+    std::unique_ptr<ChainInstance> inst(new ChainInstance(std::move(impl)));
+    inst->chain_ = std::move(chain);
+    return inst;
+}
+
+std::vector<plan::PassSampling> ChainInstance::sampling() const {
+    std::vector<plan::PassSampling> out;
+    for (const PassGpu& p : impl_->passes) {
+        out.push_back({p.sourceRect, p.sceneRect});
+    }
+    return out;
+}
+
+bool ChainInstance::prepare(int width, int height, image::Encoding inputEncoding,
+                            const plan::PlanOptions& options, Diagnostics& diags) {
+    plan::PlanOptions o = options;
+    o.sampling = sampling();
+    GLint maxSize = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+    if (maxSize > 0) {
+        o.maxTargetSize = std::min(o.maxTargetSize, static_cast<int>(maxSize));
+    }
+    std::optional<plan::ChainPlan> p = plan::planChain(chain_, width, height, inputEncoding, o, diags);
+    if (!p) {
+        return false;
+    }
+    plan_ = std::move(*p);
+    impl_->slots.clear();
+    impl_->rectTwins.clear();
+    for (const plan::Slot& s : plan_.slots) {
+        SlotGpu g;
+        g.target = s.rect ? GL_TEXTURE_RECTANGLE : GL_TEXTURE_2D;
+        g.internalFormat = targetInternalFormat(s);
+        g.texture = gpu::createTexture(g.target);
+        glTextureStorage2D(g.texture.get(), 1, g.internalFormat, s.width, s.height);
+        g.fbo = gpu::createFramebuffer();
+        glNamedFramebufferTexture(g.fbo.get(), GL_COLOR_ATTACHMENT0, g.texture.get(), 0);
+        if (glCheckNamedFramebufferStatus(g.fbo.get(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+            diags.error("PPG003", {},
+                        "cannot render into a " + std::to_string(s.width) + "x" + std::to_string(s.height) +
+                            " target (framebuffer incomplete; out of GPU memory?)");
+            return false;
+        }
+        // R8G8B8 targets keep alpha 1: cleared once here, alpha writes masked in every pass.
+        const float clear[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+        glClearNamedFramebufferfv(g.fbo.get(), GL_COLOR, 0, clear);
+        impl_->slots.push_back(std::move(g));
+    }
+    if (glGetError() == GL_OUT_OF_MEMORY) {
+        diags.error("PPG004", {},
+                    "out of GPU memory allocating " + std::to_string(plan_.targetBytes() >> 20) +
+                        " MiB of render targets");
+        return false;
+    }
+    impl_->prepared = true;
+    return true;
+}
+
+GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& diags) {
+    Impl& im = *impl_;
+    if (!im.prepared) {
+        diags.error("PPR010", {}, "internal: render() before prepare()");
+        return 0;
+    }
+    reports_.assign(chain_.passes.size(), PassReport{});
+    for (std::size_t i = 0; i < chain_.passes.size(); ++i) {
+        if (im.passes[i].controller) {
+            im.passes[i].controller->update(time, chain_.passes[i].params);
+        }
+    }
+    // Which scene textures (input = -1, ingest steps) are needed as rectangles.
+    std::map<int, bool> needRect;
+    for (const plan::Step& st : plan_.steps) {
+        if (st.kind != plan::StepKind::Pass) {
+            continue;
+        }
+        const PassGpu& pg = im.passes[static_cast<std::size_t>(st.pass)];
+        if (pg.usesScene && pg.sceneRect) {
+            needRect[st.scene] = true;
+        }
+        const bool sourceIsScene =
+            st.source < 0 || plan_.steps[static_cast<std::size_t>(st.source)].kind == plan::StepKind::Ingest;
+        if (pg.usesSource && pg.sourceRect && sourceIsScene) {
+            needRect[st.source] = true;
+        }
+    }
+    auto makeTwin = [&](int step, GLuint tex2d, int w, int h, GLenum internalFormat) {
+        gpu::TextureHandle& twin = im.rectTwins[step];
+        if (!twin) {
+            twin = gpu::createTexture(GL_TEXTURE_RECTANGLE);
+            glTextureStorage2D(twin.get(), 1, internalFormat, w, h);
+        }
+        glCopyImageSubData(tex2d, GL_TEXTURE_2D, 0, 0, 0, 0, twin.get(), GL_TEXTURE_RECTANGLE, 0, 0, 0, 0, w,
+                           h, 1);
+    };
+    if (needRect.count(-1) != 0) {
+        GLint ifmt = 0;
+        glGetTextureLevelParameteriv(input, 0, GL_TEXTURE_INTERNAL_FORMAT, &ifmt);
+        makeTwin(-1, input, plan_.inputWidth, plan_.inputHeight, static_cast<GLenum>(ifmt));
+    }
+    auto textureOf = [&](int step, bool rect) -> GLuint {
+        if (rect && im.rectTwins.count(step) != 0) {
+            return im.rectTwins[step].get();
+        }
+        if (step < 0) {
+            return input;
+        }
+        return im.slots[static_cast<std::size_t>(plan_.steps[static_cast<std::size_t>(step)].slot)]
+            .texture.get();
+    };
+    auto sizeOf = [&](int step) -> std::pair<int, int> {
+        if (step < 0) {
+            return {plan_.inputWidth, plan_.inputHeight};
+        }
+        const plan::Step& s = plan_.steps[static_cast<std::size_t>(step)];
+        return {s.width, s.height};
+    };
+
+    glBindVertexArray(im.vao.get());
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    for (std::size_t si = 0; si < plan_.steps.size(); ++si) {
+        const plan::Step& st = plan_.steps[si];
+        SlotGpu& slot = im.slots[static_cast<std::size_t>(st.slot)];
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, slot.fbo.get());
+        glViewport(0, 0, st.width, st.height);
+        const bool opaque =
+            st.targetType == plan::TargetType::Chain && st.format == format::TextureFormat::R8G8B8;
+        glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, opaque ? GL_FALSE : GL_TRUE);
+        const auto [srcW, srcH] = sizeOf(st.source);
+        const auto [scnW, scnH] = sizeOf(st.scene);
+        if (st.kind != plan::StepKind::Pass) {
+            const gpu::Program& cp = *im.convert;
+            glUseProgram(cp.get());
+            glBindTextureUnit(kSourceUnit, textureOf(st.source, false));
+            glBindSampler(kSourceUnit, 0);
+            if (const gpu::UniformInfo* u = cp.uniform("ppfx_Input")) {
+                glProgramUniform1i(cp.get(), u->location, static_cast<GLint>(kSourceUnit));
+            }
+            const int mode = st.fromSpace == st.space ? 0 : (st.space == plan::Space::Linear ? 1 : 2);
+            if (const gpu::UniformInfo* u = cp.uniform("ppfx_Mode")) {
+                glProgramUniform1i(cp.get(), u->location, mode);
+            }
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+            if (st.kind == plan::StepKind::Ingest && needRect.count(static_cast<int>(si)) != 0) {
+                makeTwin(static_cast<int>(si), slot.texture.get(), st.width, st.height, slot.internalFormat);
+            }
+            continue;
+        }
+        const LoadedPass& lp = chain_.passes[static_cast<std::size_t>(st.pass)];
+        PassGpu& pg = im.passes[static_cast<std::size_t>(st.pass)];
+        PassReport& rep = reports_[static_cast<std::size_t>(st.pass)];
+        rep.name = lp.name();
+        rep.material = lp.def.materialPath;
+        rep.fragmentShader = lp.material->shader.fragment;
+        rep.vertexShader =
+            lp.material->shader.vertex.empty() ? "(built-in fullscreen.vert)" : lp.material->shader.vertex;
+        rep.defines = lp.material->shader.defines;
+        rep.className = lp.def.className;
+        rep.sourceRect = pg.sourceRect;
+        rep.sceneRect = pg.sceneRect;
+        const GLuint prog = pg.program.get();
+        glUseProgram(prog);
+        auto put = [&](const std::string& name, const std::vector<double>& values) {
+            if (const gpu::UniformInfo* u = pg.program.uniform(name)) {
+                setUniform(prog, *u, values);
+                rep.uniforms.emplace_back(name, values);
+            }
+        };
+        for (const auto& [name, value] : lp.params.all()) {
+            if (value.type != format::ParamType::Texture) {
+                put(name, value.values);
+            }
+        }
+        // Runtime-filled names override whatever the material holds.
+        if (!lp.params.has(std::string(builtin::EffectWeight))) {
+            put(std::string(builtin::EffectWeight), {1.0});
+        }
+        put(std::string(builtin::TargetDimension),
+            {static_cast<double>(st.width), static_cast<double>(st.height)});
+        put(std::string(builtin::SourceSizeUniform), {static_cast<double>(srcW), static_cast<double>(srcH)});
+        put(std::string(builtin::SceneSizeUniform), {static_cast<double>(scnW), static_cast<double>(scnH)});
+        // Kernels are in pixels of the texture the pass samples: SourceColor, or SceneColor for passes
+        // without it.
+        const bool kernelRect = pg.usesSource ? pg.sourceRect : pg.sceneRect;
+        const auto [kw, kh] = pg.usesSource || !pg.usesScene ? std::pair<int, int>{srcW, srcH}
+                                                             : std::pair<int, int>{scnW, scnH};
+        for (int n = 0;; ++n) {
+            const ParamValue* pk =
+                lp.params.find(std::string(builtin::PixelKernel) + "[" + std::to_string(n) + "]");
+            if (pk == nullptr) {
+                break;
+            }
+            std::vector<double> tk = pk->values;
+            if (!kernelRect) {
+                tk[0] /= kw;
+                tk[1] /= kh;
+            }
+            put(std::string(builtin::TexelKernel) + "[" + std::to_string(n) + "]", tk);
+        }
+        if (pg.usesSource) {
+            glBindTextureUnit(kSourceUnit, textureOf(st.source, pg.sourceRect));
+            glBindSampler(kSourceUnit, im.sampler(pg.sourceSampler, pg.sourceRect));
+            rep.textures.emplace_back(std::string(builtin::SourceColor),
+                                      st.source < 0 ? "input image"
+                                                    : "output of step " + std::to_string(st.source));
+        }
+        if (pg.usesScene) {
+            glBindTextureUnit(kSceneUnit, textureOf(st.scene, pg.sceneRect));
+            glBindSampler(kSceneUnit, im.sampler(pg.sceneSampler, pg.sceneRect));
+            rep.textures.emplace_back(
+                std::string(builtin::SceneColor),
+                st.scene < 0 ? "input image" : "ingested input (step " + std::to_string(st.scene) + ")");
+        }
+        for (BoundTexture& bt : pg.textures) {
+            glBindTextureUnit(bt.unit, bt.texture.get());
+            glBindSampler(bt.unit, im.sampler(bt.source, bt.target == GL_TEXTURE_RECTANGLE));
+            rep.textures.emplace_back(
+                bt.name, bt.source.generator.empty() ? bt.source.file : "generated: " + bt.source.generator);
+        }
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    if (glGetError() == GL_OUT_OF_MEMORY) {
+        diags.error("PPG004", {}, "out of GPU memory while rendering");
+        return 0;
+    }
+    return plan_.outputStep < 0 ? input
+                                : im.slots[static_cast<std::size_t>(
+                                               plan_.steps[static_cast<std::size_t>(plan_.outputStep)].slot)]
+                                      .texture.get();
+}
+
+std::optional<image::Image> ChainInstance::run(GLuint input, const FrameTime& time, int outChannels,
+                                               image::PixelType outType, image::Encoding outEncoding,
+                                               Diagnostics& diags) {
+    const GLuint result = render(input, time, diags);
+    if (result == 0) {
+        return std::nullopt;
+    }
+    gpu::FramebufferHandle temp;
+    GLuint fbo = 0;
+    if (plan_.outputStep < 0) {
+        temp = gpu::createFramebuffer();
+        glNamedFramebufferTexture(temp.get(), GL_COLOR_ATTACHMENT0, input, 0);
+        fbo = temp.get();
+    } else {
+        fbo = impl_
+                  ->slots[static_cast<std::size_t>(
+                      plan_.steps[static_cast<std::size_t>(plan_.outputStep)].slot)]
+                  .fbo.get();
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    image::Image out =
+        gpu::readFramebuffer(plan_.outputWidth, plan_.outputHeight, outChannels, outType, outEncoding);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    return out;
+}
+
+} // namespace ppfx::runtime

@@ -1,0 +1,75 @@
+// Instantiate and run stages: a loaded chain on a current GL context. create() compiles every program (so
+// shader errors surface before any pixel work) and loads textures; prepare() plans targets for an input size;
+// run() renders one frame. Several instances may live on one context or on several contexts in one process.
+#pragma once
+
+#include "format/SearchPaths.h"
+#include "gpu/GlObject.h"
+#include "gpu/Program.h"
+#include "image/Image.h"
+#include "plan/ChainPlan.h"
+#include "runtime/ChainLoader.h"
+#include "runtime/Registries.h"
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ppfx::runtime {
+
+// The values a pass ran with in its last frame, for explain and the viewer.
+struct PassReport {
+    std::string name;
+    std::string material;
+    std::string fragmentShader;
+    std::string vertexShader;
+    std::vector<std::pair<std::string, std::string>> defines;
+    std::string className;
+    bool sourceRect = false;
+    bool sceneRect = false;
+    std::vector<std::pair<std::string, std::vector<double>>> uniforms; // name -> values actually set
+    std::vector<std::pair<std::string, std::string>> textures;         // sampler -> what was bound
+};
+
+class ChainInstance {
+public:
+    // The GL context must be current. Reports shader (PPS*), texture (PPI*, PPM013) and binding (PPS008/9)
+    // errors.
+    static std::unique_ptr<ChainInstance> create(LoadedChain chain, const Registries& registries,
+                                                 const format::SearchPaths& paths, std::uint64_t seed,
+                                                 Diagnostics& diags);
+    ~ChainInstance();
+    ChainInstance(const ChainInstance&) = delete;
+    ChainInstance& operator=(const ChainInstance&) = delete;
+
+    // Plans for an input of this size and encoding and allocates the targets (kept when the plan is
+    // unchanged).
+    bool prepare(int width, int height, image::Encoding inputEncoding, const plan::PlanOptions& options,
+                 Diagnostics& diags);
+    [[nodiscard]] const plan::ChainPlan& plan() const { return plan_; }
+    [[nodiscard]] const LoadedChain& chain() const { return chain_; }
+    [[nodiscard]] LoadedChain& chain() { return chain_; }
+    [[nodiscard]] std::vector<plan::PassSampling> sampling() const;
+
+    // Renders one frame from the uploaded input (a GL_TEXTURE_2D of the prepared size) and reads the result
+    // back with the given channel count (3 or 4) and pixel type.
+    std::optional<image::Image> run(GLuint input, const FrameTime& time, int outChannels,
+                                    image::PixelType outType, image::Encoding outEncoding,
+                                    Diagnostics& diags);
+    // Renders without reading back; returns the GL texture holding the result (for the viewer and tests).
+    GLuint render(GLuint input, const FrameTime& time, Diagnostics& diags);
+
+    [[nodiscard]] const std::vector<PassReport>& reports() const { return reports_; }
+
+private:
+    struct Impl;
+    explicit ChainInstance(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> impl_;
+    LoadedChain chain_;
+    plan::ChainPlan plan_;
+    std::vector<PassReport> reports_;
+};
+
+} // namespace ppfx::runtime

@@ -1,0 +1,172 @@
+#include "shader/ShaderSource.h"
+
+#include "base/SourceText.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace ppfx::shader {
+
+namespace {
+
+std::string_view trimLeft(std::string_view s) {
+    std::size_t i = s.find_first_not_of(" \t");
+    return i == std::string_view::npos ? std::string_view() : s.substr(i);
+}
+
+// If line is a preprocessor directive "#name rest", returns name and sets rest.
+std::string_view directive(std::string_view line, std::string_view& rest) {
+    line = trimLeft(line);
+    if (line.empty() || line[0] != '#') {
+        return {};
+    }
+    line = trimLeft(line.substr(1));
+    std::size_t e = 0;
+    while (e < line.size() && (std::isalnum(static_cast<unsigned char>(line[e])) || line[e] == '_')) {
+        ++e;
+    }
+    rest = trimLeft(line.substr(e));
+    return line.substr(0, e);
+}
+
+class Expander {
+public:
+    Expander(const format::SearchPaths& paths, Diagnostics& diags) : paths_(paths), diags_(diags) {}
+
+    bool expand(const SourceText& src, int depth) {
+        const int fileIndex = static_cast<int>(files_.size());
+        files_.push_back(src.path());
+        stack_.push_back(src.path());
+        out_ << "#line 1 " << fileIndex << "\n";
+        std::istringstream in(src.text());
+        std::string line;
+        int lineNo = 0;
+        bool ok = true;
+        bool seenCode = false;
+        while (std::getline(in, line)) {
+            ++lineNo;
+            if (!line.empty() && line.back() == '\r') {
+                line.pop_back();
+            }
+            std::string_view rest;
+            std::string_view d = directive(line, rest);
+            const SourceLocation here{src.path(), lineNo, static_cast<int>(line.find('#')) + 1};
+            if (d == "version") {
+                // Only the runtime writes #version; a file may repeat the one it is written for.
+                std::string r(rest);
+                r.erase(r.find_last_not_of(" \t") + 1);
+                if (depth > 0 || seenCode || !(r == "450" || r == "450 core")) {
+                    diags_.error("PPS010", here,
+                                 depth > 0 || seenCode
+                                     ? "#version may only appear at the top of the main shader file"
+                                     : "unsupported '#version " + r +
+                                           "': ppfx shaders are GLSL 4.50 core (#version 450 core)");
+                    ok = false;
+                }
+                out_ << "\n";
+                continue;
+            }
+            if (d == "pragma" && trimLeft(rest).rfind("once", 0) == 0) {
+                onceFiles_.push_back(src.path());
+                out_ << "\n";
+                continue;
+            }
+            if (d == "include") {
+                ok = include(rest, src, here, depth) && ok;
+                out_ << "#line " << (lineNo + 1) << " " << fileIndex << "\n";
+                continue;
+            }
+            if (!trimLeft(line).empty() && trimLeft(line).rfind("//", 0) != 0) {
+                seenCode = true;
+            }
+            out_ << line << "\n";
+        }
+        stack_.pop_back();
+        return ok;
+    }
+
+    std::string code() const { return out_.str(); }
+    const std::vector<std::string>& files() const { return files_; }
+
+private:
+    bool include(std::string_view rest, const SourceText& from, const SourceLocation& here, int depth) {
+        if (rest.size() < 2 || !((rest[0] == '"' && rest.find('"', 1) != std::string_view::npos) ||
+                                 (rest[0] == '<' && rest.find('>', 1) != std::string_view::npos))) {
+            diags_.error("PPS007", here, "malformed #include: write #include \"file.glsl\"");
+            return false;
+        }
+        const char close = rest[0] == '"' ? '"' : '>';
+        std::string name(rest.substr(1, rest.find(close, 1) - 1));
+        std::optional<std::string> resolved =
+            format::resolveFile(name, format::parentDir(from.path()), paths_.shaderRoots);
+        if (!resolved) {
+            diags_.error("PPS001", here, "include file not found: '" + name + "'");
+            return false;
+        }
+        if (std::find(onceFiles_.begin(), onceFiles_.end(), *resolved) != onceFiles_.end()) {
+            return true;
+        }
+        if (std::find(stack_.begin(), stack_.end(), *resolved) != stack_.end()) {
+            Diagnostic& d =
+                diags_.error("PPS002", here, "include cycle: '" + *resolved + "' includes itself");
+            for (auto it = stack_.rbegin(); it != stack_.rend(); ++it) {
+                d.notes.push_back(
+                    Diagnostic{Severity::Note, "", SourceLocation{*it, 0, 0}, "included from here", {}});
+            }
+            return false;
+        }
+        if (depth + 1 > kMaxIncludeDepth) {
+            diags_.error("PPS003", here, "includes nested deeper than " + std::to_string(kMaxIncludeDepth));
+            return false;
+        }
+        std::optional<SourceText> text = SourceText::load(*resolved, diags_, "PPS011", here);
+        if (!text) {
+            return false;
+        }
+        return expand(*text, depth + 1);
+    }
+
+    const format::SearchPaths& paths_;
+    Diagnostics& diags_;
+    std::ostringstream out_;
+    std::vector<std::string> files_;
+    std::vector<std::string> stack_;
+    std::vector<std::string> onceFiles_;
+};
+
+} // namespace
+
+std::optional<ShaderSource>
+preprocessShaderText(const std::string& path, const std::string& text, Stage stage,
+                     const std::vector<std::pair<std::string, std::string>>& defines,
+                     const format::SearchPaths& paths, Diagnostics& diags) {
+    std::ostringstream head;
+    head << "#version 450 core\n";
+    for (const auto& [name, value] : defines) {
+        head << "#define " << name << " " << value << "\n";
+    }
+    head << (stage == Stage::Vertex ? "#define PPFX_VERTEX 1\n" : "#define PPFX_FRAGMENT 1\n");
+    Expander ex(paths, diags);
+    if (!ex.expand(SourceText(path, text), 0)) {
+        return std::nullopt;
+    }
+    ShaderSource s;
+    s.stage = stage;
+    s.code = head.str() + ex.code();
+    s.files = ex.files();
+    s.defines = defines;
+    return s;
+}
+
+std::optional<ShaderSource> preprocessShader(const std::string& path, Stage stage,
+                                             const std::vector<std::pair<std::string, std::string>>& defines,
+                                             const format::SearchPaths& paths, Diagnostics& diags,
+                                             const SourceLocation& requestedFrom) {
+    std::optional<SourceText> text = SourceText::load(path, diags, "PPS011", requestedFrom);
+    if (!text) {
+        return std::nullopt;
+    }
+    return preprocessShaderText(path, text->text(), stage, defines, paths, diags);
+}
+
+} // namespace ppfx::shader
