@@ -516,7 +516,13 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
         auto put = [&](const std::string& name, const std::vector<double>& values) {
             if (const gpu::UniformInfo* u = pg.program.uniform(name)) {
                 setUniform(prog, *u, values);
-                rep.uniforms.emplace_back(name, values);
+                auto it = std::find_if(rep.uniforms.begin(), rep.uniforms.end(),
+                                       [&](const auto& e) { return e.first == name; });
+                if (it != rep.uniforms.end()) {
+                    it->second = values; // a runtime-filled value replaces the material's placeholder
+                } else {
+                    rep.uniforms.emplace_back(name, values);
+                }
             }
         };
         for (const auto& [name, value] : lp.params.all()) {
