@@ -1,7 +1,10 @@
 // Old film: a shuddering, flickering, vignetted, yellowed grey image with dust (BlipsSampler) and scratches
 // (ScratchSampler). Timer (seconds) and ScratchPos come from the PostProcessOldFilm class. Distances are in
 // pixels of the target (TargetDimension), as in the original; the vignette is therefore wider than tall.
+// All lookups filter in the shader (common/sampling.glsl): the film textures are strongly magnified, and
+// hardware 8-bit filter weights would put the result 1-2 LSB off its formula. Blips clamp, scratches repeat.
 #include "common/postprocess.glsl"
+#include "common/sampling.glsl"
 
 uniform sampler2D SourceColor;
 uniform sampler2D BlipsSampler;
@@ -20,8 +23,8 @@ void main() {
     vec2 blipCoord = 2.0 * vTexCoord + vec2(sin(30.0 * t) + cos(t), cos(20.0 * t) + sin(t));
     vec2 scratchCoord = vec2(vTexCoord.x, ScratchPos);
 
-    vec4 original = texture(SourceColor, vTexCoord);
-    vec4 c = texture(SourceColor, vTexCoord + shudder);
+    vec4 original = ppfx_bilinearClamp(SourceColor, vTexCoord);
+    vec4 c = ppfx_bilinearClamp(SourceColor, vTexCoord + shudder);
     float grey = (c.r + c.g + c.b) / 3.0;
     vec3 film = vec3(grey, grey, 0.65 * grey) * brightness;
 
@@ -30,7 +33,7 @@ void main() {
     float reach = 3.0 * centre.x * centre.x;
     film *= 1.0 - smoothstep(0.0, reach, dot(d, d));
 
-    film *= texture(BlipsSampler, blipCoord).rgb;
-    film *= texture(ScratchSampler, scratchCoord).rgb;
+    film *= ppfx_bilinearClamp(BlipsSampler, blipCoord).rgb;
+    film *= ppfx_bilinearRepeat(ScratchSampler, scratchCoord).rgb;
     fragColor = vec4(mix(original.rgb, film, EffectWeight), original.a);
 }

@@ -4,6 +4,7 @@
 #include "reference/Reference.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace ppfx::test {
 namespace {
@@ -16,9 +17,9 @@ struct Tolerance {
     const char* why;
 };
 
-// llvmpipe (Mesa 22.3, LLVM 15). 8-bit targets: the GPU rounds to nearest, so 1 LSB (plus the reference's own
-// float64-vs-float32 arithmetic). OldFilm samples its 8-bit blip/scratch textures with bilinear filtering,
-// which llvmpipe performs with 8-bit weights: up to 2 LSB there, and 4e-3 in float targets.
+// Measured on llvmpipe (Mesa 22.3, LLVM 15). 8-bit targets: the GPU rounds to nearest, so at most 1 LSB from
+// the exact value (worst seen: 0.88 LSB, OldFilm). Half targets: the target's own rounding (relative 2^-10).
+// Float targets: float32 arithmetic (worst seen 4.5e-6).
 constexpr Tolerance kTolerances[] = {
     {"*", "R8G8B8", 1.0 / 255 + 1e-6, 0.0, "8-bit rounding"},
     {"*", "R8G8B8A8", 1.0 / 255 + 1e-6, 0.0, "8-bit rounding"},
@@ -27,10 +28,6 @@ constexpr Tolerance kTolerances[] = {
     // The formula multiplies tap differences by 6 (5 * 1.2): the float32 texture-coordinate rounding of the
     // taps (about 3e-6 of a texel here) shows up as 5e-5.
     {"ColorEdgeDetect", "R32G32B32A32F", 2e-4, 1e-6, "kernel taps amplify coordinate rounding by 6"},
-    {"ColorOldFilm", "R8G8B8", 2.0 / 255 + 1e-6, 0.0, "8-bit bilinear weights of the film textures"},
-    {"ColorOldFilm", "R8G8B8A8", 2.0 / 255 + 1e-6, 0.0, "8-bit bilinear weights of the film textures"},
-    {"ColorOldFilm", "R16G16B16A16F", 4e-3, 1.0 / 1024, "8-bit bilinear weights of the film textures"},
-    {"ColorOldFilm", "R32G32B32A32F", 4e-3, 1e-6, "8-bit bilinear weights of the film textures"},
 };
 
 Tolerance toleranceFor(const std::string& material, const std::string& format) {
@@ -120,6 +117,8 @@ TEST_P(ReferenceGLTest, MatchesFloat64Reference) {
         }
     }
     RecordProperty("max_abs_error", std::to_string(worst));
+    std::printf("[  error   ] %s %s max abs %.3g (limit %.3g)\n", c.material.c_str(), c.format.c_str(), worst,
+                tol.maxAbs + tol.relative);
     EXPECT_EQ(bad, 0) << "worst error " << worst;
     if (!floatFormat || c.material == "ColorOldFilm") {
         return;
