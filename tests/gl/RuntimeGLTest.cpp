@@ -301,3 +301,26 @@ TEST(RuntimeGLTest, TwoChainsOnTwoContextsInOneProcess) {
 
 } // namespace
 } // namespace ppfx::test
+
+namespace ppfx::test {
+namespace {
+
+// The corpus on the GPU: every shipped effect compiles, links, binds and renders a frame.
+TEST(CorpusGLTest, EveryShippedEffectCompilesAndRuns) {
+    int count = 0;
+    for (const auto& e : std::filesystem::directory_iterator(sourceDir() / "effects")) {
+        if (e.path().extension() != ".pp") {
+            continue;
+        }
+        ++count;
+        image::Image in = makePattern(31, 17, 3, image::PixelType::U8);
+        auto run = runChain({e.path().string()}, in, {}, 3);
+        ASSERT_TRUE(run) << e.path();
+        EXPECT_EQ(run->output.width, 31) << e.path();
+        EXPECT_TRUE(run->diagnostics.empty()) << e.path() << ": " << run->diagnostics;
+    }
+    EXPECT_GE(count, 7);
+}
+
+} // namespace
+} // namespace ppfx::test
