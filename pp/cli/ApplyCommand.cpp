@@ -57,16 +57,7 @@ int runApply(const ApplyOptions& o, const CommonOptions& common) {
                     "the output would overwrite the input '" + o.input + "'; choose another name");
         return fail(kExitErrors);
     }
-    std::vector<runtime::ParamOverride> overrides;
-    for (const std::string& s : o.sets) {
-        runtime::ParamOverride po;
-        std::string problem;
-        if (!runtime::parseOverride(s, po, problem)) {
-            diags.error("PPR007", SourceLocation{"--set", 0, 0}, problem);
-        } else {
-            overrides.push_back(po);
-        }
-    }
+    std::vector<runtime::ParamOverride> overrides = parseOverrides(o.sets, diags);
     if (diags.hasErrors()) {
         return fail(kExitErrors);
     }

@@ -64,16 +64,7 @@ int runExplain(const ExplainOptions& o, const CommonOptions& common) {
         printDiagnostics(diags);
         return kExitUsage;
     }
-    std::vector<runtime::ParamOverride> overrides;
-    for (const std::string& s : o.sets) {
-        runtime::ParamOverride po;
-        std::string problem;
-        if (runtime::parseOverride(s, po, problem)) {
-            overrides.push_back(po);
-        } else {
-            diags.error("PPR007", SourceLocation{"--set", 0, 0}, problem);
-        }
-    }
+    std::vector<runtime::ParamOverride> overrides = parseOverrides(o.sets, diags);
     const format::SearchPaths paths = searchPaths(common);
     const runtime::Registries registries = builtinRegistries();
     std::optional<runtime::LoadedChain> chain =

@@ -40,4 +40,18 @@ std::unique_ptr<gpu::EglContext> makeContext(const CommonOptions& o, Diagnostics
     return gpu::EglContext::create(co, diags);
 }
 
+std::vector<runtime::ParamOverride> parseOverrides(const std::vector<std::string>& sets, Diagnostics& diags) {
+    std::vector<runtime::ParamOverride> out;
+    for (const std::string& s : sets) {
+        runtime::ParamOverride po;
+        std::string problem;
+        if (runtime::parseOverride(s, po, problem)) {
+            out.push_back(po);
+        } else {
+            diags.error("PPR007", SourceLocation{"--set", 0, 0}, problem);
+        }
+    }
+    return out;
+}
+
 } // namespace ppfx::cli

@@ -6,6 +6,7 @@
 #include "cli/Commands.h"
 #include "format/SearchPaths.h"
 #include "gpu/EglContext.h"
+#include "runtime/ChainLoader.h"
 #include "runtime/Registries.h"
 
 #include <memory>
@@ -17,5 +18,7 @@ runtime::Registries builtinRegistries();
 // Prints diagnostics to stderr, gcc-style.
 void printDiagnostics(const Diagnostics& d);
 std::unique_ptr<gpu::EglContext> makeContext(const CommonOptions& o, Diagnostics& diags);
+// Parses the --set values; malformed ones are reported as PPR007.
+std::vector<runtime::ParamOverride> parseOverrides(const std::vector<std::string>& sets, Diagnostics& diags);
 
 } // namespace ppfx::cli

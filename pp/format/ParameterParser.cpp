@@ -107,7 +107,16 @@ bool parseValues(std::string_view text, ParamType type, std::vector<double>& out
     for (std::string_view t : toks) {
         double v = 0;
         if (!parseNumber(t, v)) {
-            problem = "'" + std::string(t) + "' is not a number";
+            // from_chars refuses 1e999 as out of range: that is a non-finite value, not a typo.
+            const bool huge = t.find_first_not_of("+-0123456789.eE") == std::string_view::npos &&
+                              t.find_first_of("0123456789") != std::string_view::npos;
+            problem = huge ? "non-finite value '" + std::string(t) + "' (beyond the float range)"
+                           : "'" + std::string(t) + "' is not a number";
+            return false;
+        }
+        if (std::isfinite(v) && std::fabs(v) > 3.4028234663852886e38) {
+            problem =
+                "non-finite value '" + std::string(t) + "' (beyond the float range; it would become Inf)";
             return false;
         }
         if (!std::isfinite(v)) {

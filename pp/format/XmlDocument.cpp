@@ -50,6 +50,13 @@ SourceLocation XmlDocument::locate(pugi::xml_node node) const {
     if (node.type() == pugi::node_element && o > 0 && buffer_[o - 1] == '<') {
         --o;
     }
+    // Text nodes start right after the previous tag; point at their first visible character instead.
+    if (node.type() == pugi::node_pcdata) {
+        const std::string& text = source_.text();
+        while (o < text.size() && (text[o] == ' ' || text[o] == '\t' || text[o] == '\n' || text[o] == '\r')) {
+            ++o;
+        }
+    }
     return source_.locate(o);
 }
 
@@ -115,6 +122,10 @@ SourceLocation XmlDocument::locateText(pugi::xml_node node) const {
     }
     std::size_t e = tagEnd(static_cast<std::size_t>(off));
     const std::string& text = source_.text();
+    // A self-closing element has no text: its own position, not whatever follows it.
+    if (e > 0 && e < text.size() && text[e - 1] == '/') {
+        return locate(node);
+    }
     std::size_t i = e + 1;
     while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\n' || text[i] == '\r')) {
         ++i;

@@ -41,7 +41,7 @@ double passScale(const runtime::ParameterBlock& params, bool y) {
 int scaledSize(int base, double cumulativeScale) {
     const double exact = static_cast<double>(base) * cumulativeScale;
     const double nearest = std::round(exact);
-    const double v = std::fabs(exact - nearest) < 1e-6 * std::max(1.0, nearest) ? nearest : std::ceil(exact);
+    const double v = std::fabs(exact - nearest) <= 1e-6 ? nearest : std::ceil(exact);
     if (!(v >= 1.0)) {
         return 1;
     }

@@ -115,6 +115,12 @@ std::optional<LoadedChain> loadChains(const std::vector<std::string>& chainFiles
             lp.params = ParameterBlock::fromMaterial(*lp.material);
             for (const format::ParameterDef& o : pd.overrides) {
                 std::string problem;
+                if (!lp.params.has(o.name)) {
+                    // Allowed (the shader may have the uniform), but a typo would otherwise go unnoticed.
+                    diags.warning("PPC018", o.location,
+                                  "material '" + lp.name() + "' declares no parameter '" + o.name +
+                                      "'; the pass sets it anyway");
+                }
                 if (!lp.params.set(o.name, ParamValue{o.type, o.values, o.texture, o.location}, problem)) {
                     diags.error("PPC017", o.location, problem);
                 }

@@ -4,28 +4,20 @@
 // Addressing is explicit: the sampler's wrap state does not apply.
 #pragma once
 
-vec4 ppfx_fetchClamp(sampler2D s, ivec2 p, ivec2 size) { return texelFetch(s, clamp(p, ivec2(0), size - 1), 0); }
-
-vec4 ppfx_fetchRepeat(sampler2D s, ivec2 p, ivec2 size) {
-    return texelFetch(s, ((p % size) + size) % size, 0);
+vec4 ppfx_fetch(sampler2D s, ivec2 p, ivec2 size, bool repeat) {
+    ivec2 q = repeat ? ((p % size) + size) % size : clamp(p, ivec2(0), size - 1);
+    return texelFetch(s, q, 0);
 }
 
-vec4 ppfx_bilinearClamp(sampler2D s, vec2 uv) {
+vec4 ppfx_bilinear(sampler2D s, vec2 uv, bool repeat) {
     ivec2 size = textureSize(s, 0);
     vec2 t = uv * vec2(size) - 0.5;
     vec2 f = fract(t);
     ivec2 i = ivec2(floor(t));
-    vec4 a = mix(ppfx_fetchClamp(s, i, size), ppfx_fetchClamp(s, i + ivec2(1, 0), size), f.x);
-    vec4 b = mix(ppfx_fetchClamp(s, i + ivec2(0, 1), size), ppfx_fetchClamp(s, i + ivec2(1, 1), size), f.x);
+    vec4 a = mix(ppfx_fetch(s, i, size, repeat), ppfx_fetch(s, i + ivec2(1, 0), size, repeat), f.x);
+    vec4 b = mix(ppfx_fetch(s, i + ivec2(0, 1), size, repeat), ppfx_fetch(s, i + ivec2(1, 1), size, repeat), f.x);
     return mix(a, b, f.y);
 }
 
-vec4 ppfx_bilinearRepeat(sampler2D s, vec2 uv) {
-    ivec2 size = textureSize(s, 0);
-    vec2 t = uv * vec2(size) - 0.5;
-    vec2 f = fract(t);
-    ivec2 i = ivec2(floor(t));
-    vec4 a = mix(ppfx_fetchRepeat(s, i, size), ppfx_fetchRepeat(s, i + ivec2(1, 0), size), f.x);
-    vec4 b = mix(ppfx_fetchRepeat(s, i + ivec2(0, 1), size), ppfx_fetchRepeat(s, i + ivec2(1, 1), size), f.x);
-    return mix(a, b, f.y);
-}
+vec4 ppfx_bilinearClamp(sampler2D s, vec2 uv) { return ppfx_bilinear(s, uv, false); }
+vec4 ppfx_bilinearRepeat(sampler2D s, vec2 uv) { return ppfx_bilinear(s, uv, true); }

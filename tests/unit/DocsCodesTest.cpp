@@ -1,5 +1,5 @@
-// The diagnostic codes are a documented interface: every code the sources report is in docs/formats.md's table,
-// and the table lists no code the sources never report.
+// The diagnostic codes are a documented interface: every code the sources report is in docs/formats.md's
+// table, and the table lists no code the sources never report.
 #include "TestSupport.h"
 
 #include <fstream>
