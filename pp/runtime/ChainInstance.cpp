@@ -142,7 +142,7 @@ struct BoundTexture {
 };
 
 struct PassGpu {
-    gpu::Program program;
+    std::shared_ptr<const gpu::Program> program; // shared by passes of the same shader variant
     std::unique_ptr<PassController> controller;
     std::vector<BoundTexture> textures;
     format::TextureSource
@@ -220,25 +220,37 @@ std::unique_ptr<ChainInstance> ChainInstance::create(LoadedChain chain, const Re
         return nullptr;
     }
     // One compiled program per distinct (vertex, fragment, defines): passes sharing a material share it.
-    std::map<std::string, std::size_t> programOf;
+    // Every pass sets all its uniforms before each draw, so sharing a program between passes is safe.
+    std::map<std::string, std::shared_ptr<const gpu::Program>> programs;
     for (std::size_t i = 0; i < chain.passes.size(); ++i) {
         LoadedPass& lp = chain.passes[i];
         const format::ShaderRef& sr = lp.material->shader;
         const std::string vs = sr.vertex.empty() ? *vertPath : sr.vertex;
-        auto v = shader::preprocessShader(vs, shader::Stage::Vertex, sr.defines, paths, diags, sr.location);
-        auto f = shader::preprocessShader(sr.fragment, shader::Stage::Fragment, sr.defines, paths, diags,
-                                          sr.location);
-        PassGpu pg;
-        if (v && f) {
-            if (auto p = gpu::Program::build(*v, *f, diags)) {
-                pg.program = std::move(*p);
-            }
+        std::string key = vs + '\n' + sr.fragment;
+        for (const auto& [name, value] : sr.defines) {
+            key += '\n' + name + '=' + value;
         }
-        if (!pg.program.get()) {
+        PassGpu pg;
+        auto cached = programs.find(key);
+        if (cached != programs.end()) {
+            pg.program = cached->second;
+        } else {
+            auto v =
+                shader::preprocessShader(vs, shader::Stage::Vertex, sr.defines, paths, diags, sr.location);
+            auto f = shader::preprocessShader(sr.fragment, shader::Stage::Fragment, sr.defines, paths, diags,
+                                              sr.location);
+            if (v && f) {
+                if (auto p = gpu::Program::build(*v, *f, diags)) {
+                    pg.program = std::make_shared<const gpu::Program>(std::move(*p));
+                }
+            }
+            programs[key] = pg.program; // a failed build is remembered too: its errors are reported once
+        }
+        if (!pg.program) {
             impl->passes.push_back(std::move(pg));
             continue;
         }
-        const gpu::Program& prog = pg.program;
+        const gpu::Program& prog = *pg.program;
         if (const gpu::UniformInfo* u = prog.uniform(std::string(builtin::SourceColor))) {
             pg.usesSource = true;
             pg.sourceRect = gpu::isRectSampler(u->type);
@@ -333,7 +345,6 @@ std::unique_ptr<ChainInstance> ChainInstance::create(LoadedChain chain, const Re
                 pg.controller = ci->create();
             }
         }
-        (void)programOf;
         impl->passes.push_back(std::move(pg));
     }
     {
@@ -511,10 +522,10 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
         rep.className = lp.def.className;
         rep.sourceRect = pg.sourceRect;
         rep.sceneRect = pg.sceneRect;
-        const GLuint prog = pg.program.get();
+        const GLuint prog = pg.program->get();
         glUseProgram(prog);
         auto put = [&](const std::string& name, const std::vector<double>& values) {
-            if (const gpu::UniformInfo* u = pg.program.uniform(name)) {
+            if (const gpu::UniformInfo* u = pg.program->uniform(name)) {
                 setUniform(prog, *u, values);
                 auto it = std::find_if(rep.uniforms.begin(), rep.uniforms.end(),
                                        [&](const auto& e) { return e.first == name; });

@@ -324,3 +324,34 @@ TEST(CorpusGLTest, EveryShippedEffectCompilesAndRuns) {
 
 } // namespace
 } // namespace ppfx::test
+
+namespace ppfx::test {
+namespace {
+
+// Two passes of one material share its compiled program but not its values.
+TEST(RuntimeGLTest, PassesOfOneMaterialKeepTheirOwnParameterValues) {
+    const auto dir = scratchDir("shared-material");
+    const std::string chain = writeFile(dir / "c.pp", R"(<PostProcess Version="1">
+  <General TextureFormat="R32G32B32A32F"/>
+  <Pass Material="PostProcess/ColorInverse.mat"><Float Name="EffectWeight">0.25</Float></Pass>
+  <Pass Material="PostProcess/ColorInverse.mat"><Float Name="EffectWeight">1</Float></Pass>
+  <Pass Material="PostProcess/ColorInverse.mat"/>
+</PostProcess>
+)")
+                                  .string();
+    image::Image in = makePattern(5, 4, 4, image::PixelType::F32);
+    auto run = runChain({chain}, in);
+    ASSERT_TRUE(run);
+    for (int y = 0; y < 4; ++y) {
+        for (int x = 0; x < 5; ++x) {
+            const double c = in.sample(x, y, 0);
+            const double p1 = c + (1 - 2 * c) * 0.25; // EffectWeight 0.25
+            const double p3 = p1;                     // two full inversions
+            EXPECT_NEAR(run->output.sample(x, y, 0), p3, 1e-5);
+        }
+    }
+    EXPECT_EQ(run->reports[0].uniforms.front().second[0], 0.25);
+}
+
+} // namespace
+} // namespace ppfx::test
