@@ -3,6 +3,7 @@
 #include <OpenImageIO/imageio.h>
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cctype>
 #include <cerrno>
 #include <cstdint>
@@ -313,35 +314,44 @@ namespace {
 // The bytes handed to OIIO and how they map onto the written channels.
 struct OutputPixels {
     int channels = 0;
+    PixelType type = PixelType::U8; // of data
     const std::byte* data = nullptr;
     OIIO::stride_t xstride = 0;
     std::vector<std::byte> owned; // only when channels had to be rearranged
 };
 
-// JPEG stores 1 or 3 channels, Radiance HDR only RGB: alpha is dropped (through the pixel stride, no copy)
-// and for HDR grey is replicated into RGB, the only arrangement the format has.
+// JPEG stores 1 or 3 channels, Radiance HDR only non-negative RGB: alpha is dropped (through the pixel stride,
+// no copy); HDR gets its own float RGB copy with grey replicated and values made representable.
 OutputPixels arrangeChannels(const Image& img, Format format) {
     OutputPixels out;
     const std::size_t bpc = bytesPerChannel(img.type);
+    out.type = img.type;
+    if (format == Format::Hdr) {
+        // RGBE has no sign, no NaN and no Inf: OpenImageIO's encoder wraps negative values around (-3 came back
+        // as 1). Store max(v, 0), NaN as 0, and clamp to the largest float so Inf stays the brightest value.
+        const std::size_t pixels = static_cast<std::size_t>(img.width) * img.height;
+        out.owned.resize(pixels * 3 * sizeof(float));
+        auto* dst = reinterpret_cast<float*>(out.owned.data());
+        for (int y = 0; y < img.height; ++y) {
+            for (int x = 0; x < img.width; ++x) {
+                for (int c = 0; c < 3; ++c) {
+                    const float v = img.sample(x, y, img.channels >= 3 ? c : 0);
+                    *dst++ = std::isnan(v) ? 0.0f : std::clamp(v, 0.0f, std::numeric_limits<float>::max());
+                }
+            }
+        }
+        out.channels = 3;
+        out.type = PixelType::F32;
+        out.data = out.owned.data();
+        out.xstride = static_cast<OIIO::stride_t>(3 * sizeof(float));
+        return out;
+    }
     out.data = img.pixels.data();
     out.xstride = static_cast<OIIO::stride_t>(img.channels * bpc);
     out.channels = img.channels;
     const bool noAlpha = format == Format::Jpeg || format == Format::Hdr;
     if (noAlpha && (img.channels == 2 || img.channels == 4)) {
         out.channels = img.channels - 1;
-    }
-    if (format == Format::Hdr && out.channels == 1) {
-        const std::size_t pixels = static_cast<std::size_t>(img.width) * img.height;
-        out.owned.resize(pixels * 3 * bpc);
-        for (std::size_t i = 0; i < pixels; ++i) {
-            const std::byte* src = img.pixels.data() + i * img.channels * bpc;
-            for (int c = 0; c < 3; ++c) {
-                std::copy(src, src + bpc, out.owned.data() + (i * 3 + c) * bpc);
-            }
-        }
-        out.channels = 3;
-        out.data = out.owned.data();
-        out.xstride = static_cast<OIIO::stride_t>(3 * bpc);
     }
     return out;
 }
@@ -472,7 +482,7 @@ bool writeImageAtomic(const Image& img, const std::string& path, Diagnostics& di
                         cleanError(out->geterror()) + ")");
         return false;
     }
-    const bool written = out->write_image(toTypeDesc(img.type), pixels.data, pixels.xstride);
+    const bool written = out->write_image(toTypeDesc(pixels.type), pixels.data, pixels.xstride);
     // close() flushes the encoder: a full disk often shows only here, so its result counts as much as the
     // write's.
     const bool closed = out->close();

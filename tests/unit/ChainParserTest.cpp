@@ -3,6 +3,7 @@
 // four texture formats, inline parameter overrides).
 #include "format/ChainParser.h"
 
+#include "DiagnosticMatchers.h"
 #include "TestSupport.h"
 #include "base/Diagnostic.h"
 #include "classes/Builtins.h"
@@ -16,34 +17,15 @@
 
 namespace {
 
+using ppfx::test::countCode;
+using ppfx::test::hasDiagAt;
+
 namespace fs = std::filesystem;
 using namespace ppfx;
 using namespace ppfx::format;
 
 std::string where(const SourceLocation& l) {
     return l.file + ":" + std::to_string(l.line) + ":" + std::to_string(l.column);
-}
-
-// Success when diags holds a diagnostic with this code, severity and position.
-::testing::AssertionResult hasDiagAt(const Diagnostics& diags, std::string_view code, Severity sev,
-                                     const std::string& file, int line, int column) {
-    for (const Diagnostic& d : diags.all()) {
-        if (d.code == code && d.severity == sev && d.location.file == file && d.location.line == line &&
-            d.location.column == column) {
-            return ::testing::AssertionSuccess();
-        }
-    }
-    return ::testing::AssertionFailure() << "no " << severityName(sev) << "[" << code << "] at " << file
-                                         << ":" << line << ":" << column << "; got:\n"
-                                         << formatDiagnostics(diags);
-}
-
-std::size_t countCode(const Diagnostics& diags, std::string_view code) {
-    std::size_t n = 0;
-    for (const Diagnostic& d : diags.all()) {
-        n += d.code == code ? 1 : 0;
-    }
-    return n;
 }
 
 class ChainParserTest : public ::testing::Test {

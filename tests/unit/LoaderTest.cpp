@@ -1,5 +1,6 @@
 // The load stage: chains with their materials, per-pass parameter blocks, inline .pp overrides (PPC017),
 // --set overrides (parseOverride, PPR007) and texture generators (PPM013), without a GPU.
+#include "DiagnosticMatchers.h"
 #include "TestSupport.h"
 #include "base/Diagnostic.h"
 #include "classes/Builtins.h"
@@ -14,22 +15,12 @@
 
 namespace {
 
+using ppfx::test::countCode;
+using ppfx::test::hasDiagAt;
+
 namespace fs = std::filesystem;
 using namespace ppfx;
 using namespace ppfx::runtime;
-
-::testing::AssertionResult hasDiagAt(const Diagnostics& diags, std::string_view code, Severity sev,
-                                     const std::string& file, int line, int column) {
-    for (const Diagnostic& d : diags.all()) {
-        if (d.code == code && d.severity == sev && d.location.file == file && d.location.line == line &&
-            d.location.column == column) {
-            return ::testing::AssertionSuccess();
-        }
-    }
-    return ::testing::AssertionFailure() << "no " << severityName(sev) << "[" << code << "] at " << file
-                                         << ":" << line << ":" << column << "; got:\n"
-                                         << formatDiagnostics(diags);
-}
 
 double value(const LoadedPass& p, const std::string& name) {
     const ParamValue* v = p.params.find(name);

@@ -2,6 +2,7 @@
 // and every diagnostic code of MaterialParser and ParameterParser at its exact file:line:col.
 #include "format/MaterialParser.h"
 
+#include "DiagnosticMatchers.h"
 #include "TestSupport.h"
 #include "base/Diagnostic.h"
 #include "format/ParameterParser.h"
@@ -13,33 +14,15 @@
 
 namespace {
 
+using ppfx::test::countCode;
+using ppfx::test::hasDiagAt;
+
 namespace fs = std::filesystem;
 using namespace ppfx;
 using namespace ppfx::format;
 
 std::string where(const SourceLocation& l) {
     return l.file + ":" + std::to_string(l.line) + ":" + std::to_string(l.column);
-}
-
-::testing::AssertionResult hasDiagAt(const Diagnostics& diags, std::string_view code, Severity sev,
-                                     const std::string& file, int line, int column) {
-    for (const Diagnostic& d : diags.all()) {
-        if (d.code == code && d.severity == sev && d.location.file == file && d.location.line == line &&
-            d.location.column == column) {
-            return ::testing::AssertionSuccess();
-        }
-    }
-    return ::testing::AssertionFailure() << "no " << severityName(sev) << "[" << code << "] at " << file
-                                         << ":" << line << ":" << column << "; got:\n"
-                                         << formatDiagnostics(diags);
-}
-
-std::size_t countCode(const Diagnostics& diags, std::string_view code) {
-    std::size_t n = 0;
-    for (const Diagnostic& d : diags.all()) {
-        n += d.code == code ? 1 : 0;
-    }
-    return n;
 }
 
 // Line 1 is <Material>, line 2 the shader, parameters start on line 3.

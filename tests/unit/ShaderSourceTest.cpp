@@ -2,6 +2,7 @@
 // original file, defines and stage macros, and each diagnostic (PPS001, 002, 003, 007, 010, 011) at its line.
 #include "shader/ShaderSource.h"
 
+#include "DiagnosticMatchers.h"
 #include "TestSupport.h"
 #include "base/Diagnostic.h"
 
@@ -14,22 +15,12 @@
 
 namespace {
 
+using ppfx::test::countCode;
+using ppfx::test::hasDiagAt;
+
 namespace fs = std::filesystem;
 using namespace ppfx;
 using namespace ppfx::shader;
-
-::testing::AssertionResult hasDiagAt(const Diagnostics& diags, std::string_view code, Severity sev,
-                                     const std::string& file, int line, int column) {
-    for (const Diagnostic& d : diags.all()) {
-        if (d.code == code && d.severity == sev && d.location.file == file && d.location.line == line &&
-            d.location.column == column) {
-            return ::testing::AssertionSuccess();
-        }
-    }
-    return ::testing::AssertionFailure() << "no " << severityName(sev) << "[" << code << "] at " << file
-                                         << ":" << line << ":" << column << "; got:\n"
-                                         << formatDiagnostics(diags);
-}
 
 // What a GLSL compiler makes of the "#line L S" directives: for every non-directive line of code, the source
 // string number and line number it reports.

@@ -1,0 +1,34 @@
+# End-to-end tests of the ppfx command: GoogleTest executables that run the built ppfx binary as a child
+# process. Included by tests/CMakeLists.txt (so CMAKE_CURRENT_SOURCE_DIR is tests/).
+#   ppfx_cli_gl_tests   apply, check --compile, explain with a GL context   labels "cli;gl"
+#   ppfx_cli_cpu_tests  usage, check, explain --no-gpu, no-GPU exit codes    labels "cli;cpu"
+set(PPFX_CLI_TEST_DIR ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+set(PPFX_CLI_COMMON_SOURCES
+  ${PPFX_CLI_TEST_DIR}/RunProcess.cpp
+  ${PPFX_CLI_TEST_DIR}/CliSupport.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/TestSupport.cpp)
+
+function(ppfx_add_cli_test_executable name source labels)
+  add_executable(${name} ${PPFX_CLI_TEST_DIR}/${source} ${PPFX_CLI_COMMON_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${PPFX_CLI_TEST_DIR})
+  target_link_libraries(${name} PRIVATE ppfx_core nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    PPFX_BINARY="$<TARGET_FILE:ppfx>"
+    PPFX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    PPFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PPFX_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  add_dependencies(${name} ppfx)
+  gtest_discover_tests(${name} TEST_LIST ${name}_TESTS DISCOVERY_TIMEOUT 60)
+  # Two labels per test: gtest_discover_tests flattens a list given in PROPERTIES (LABELS "cli;gl" would become
+  # LABELS cli plus a stray property), so the labels are set by a script ctest includes after the discovered
+  # tests.
+  set(label_script ${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake)
+  file(WRITE ${label_script}
+    "foreach(t IN LISTS ${name}_TESTS)\n"
+    "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${labels}\")\n"
+    "endforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_script})
+endfunction()
+
+ppfx_add_cli_test_executable(ppfx_cli_gl_tests CliGlTests.cpp "cli;gl")
+ppfx_add_cli_test_executable(ppfx_cli_cpu_tests CliCpuTests.cpp "cli;cpu")
