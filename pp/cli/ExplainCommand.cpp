@@ -159,6 +159,14 @@ int runExplain(const ExplainOptions& o, const CommonOptions& common) {
                 for (const auto& [k, v] : r.uniforms) {
                     params[k] = v;
                 }
+                // Declared values the shader has no uniform for (PixelKernel feeds TexelKernel, for one).
+                nlohmann::json unused = nlohmann::json::object();
+                for (const auto& [k, v] : p.params.all()) {
+                    if (v.type != format::ParamType::Texture && !params.contains(k)) {
+                        unused[k] = v.values;
+                    }
+                }
+                js["unused_parameters"] = unused;
                 js["sampler"] = {{"SourceColor", r.sourceRect ? "sampler2DRect" : "sampler2D"},
                                  {"SceneColor", r.sceneRect ? "sampler2DRect" : "sampler2D"}};
             } else {
@@ -219,6 +227,12 @@ int runExplain(const ExplainOptions& o, const CommonOptions& common) {
         }
         for (const auto& [k, v] : js["parameters"].items()) {
             std::cout << "  " << k << " = " << numbers(v.get<std::vector<double>>()) << "\n";
+        }
+        if (js.contains("unused_parameters")) {
+            for (const auto& [k, v] : js["unused_parameters"].items()) {
+                std::cout << "  " << k << " = " << numbers(v.get<std::vector<double>>())
+                          << "  (no uniform in the shader)\n";
+            }
         }
     }
     std::cout << "\n"

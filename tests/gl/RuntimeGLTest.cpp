@@ -236,6 +236,12 @@ TEST(RuntimeGLTest, OldFilmFollowsTheDeterministicClock) {
     auto c = runChain({chain}, in, t, 3);
     ASSERT_TRUE(c);
     EXPECT_NE(a->output.pixels, c->output.pixels);
+    // --seed changes the procedural dust and scratches, and only through them.
+    t.time = 1.25;
+    t.seed = 99;
+    auto d = runChain({chain}, in, t, 3);
+    ASSERT_TRUE(d);
+    EXPECT_NE(a->output.pixels, d->output.pixels);
 }
 
 TEST(RuntimeGLTest, ShaderErrorsPointAtTheLineOfTheIncludedFile) {
