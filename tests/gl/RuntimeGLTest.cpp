@@ -6,6 +6,7 @@
 #include "runtime/ChainLoader.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace ppfx::test {
 namespace {
@@ -357,6 +358,56 @@ TEST(RuntimeGLTest, PassesOfOneMaterialKeepTheirOwnParameterValues) {
         }
     }
     EXPECT_EQ(run->reports[0].uniforms.front().second[0], 0.25);
+}
+
+} // namespace
+} // namespace ppfx::test
+
+namespace ppfx::test {
+namespace {
+
+// Both EGL platforms give a working context where they exist (on Mesa the device platform offers llvmpipe's
+// software device; on NVIDIA servers the GPU).
+TEST(EglPlatformTest, DeviceAndSurfacelessPlatformsBothRender) {
+    for (gpu::EglPlatform platform : {gpu::EglPlatform::Surfaceless, gpu::EglPlatform::Device}) {
+        Diagnostics d;
+        gpu::ContextOptions o;
+        o.platform = platform;
+        auto ctx = gpu::EglContext::create(o, d);
+        if (!ctx) {
+            ASSERT_TRUE(d.has("PPG001")) << formatDiagnostics(d);
+            std::printf("[  skipped ] platform %d unavailable: %s", static_cast<int>(platform),
+                        formatDiagnostics(d).c_str());
+            continue;
+        }
+        EXPECT_FALSE(ctx->renderer().empty());
+        EXPECT_GE(ctx->maxTextureSize(), 4096);
+        auto chain = runtime::loadChains({(sourceDir() / "effects/Inverse.pp").string()}, searchPaths(),
+                                         registries(), {}, d);
+        ASSERT_TRUE(chain);
+        auto inst = runtime::ChainInstance::create(std::move(*chain), registries(), searchPaths(), 0, d);
+        ASSERT_TRUE(inst) << formatDiagnostics(d);
+        plan::PlanOptions po;
+        ASSERT_TRUE(inst->prepare(4, 4, image::Encoding::Srgb, po, d));
+        image::Image in = makePattern(4, 4, 3, image::PixelType::U8);
+        gpu::TextureHandle tex = gpu::uploadImage(in);
+        auto out = inst->run(tex.get(), {}, 3, image::PixelType::U8, image::Encoding::Srgb, d);
+        ASSERT_TRUE(out);
+        EXPECT_EQ(out->sample(1, 2, 1), 1.0f - in.sample(1, 2, 1));
+        tex.reset();
+        inst.reset();
+    }
+    glContext(); // the shared context is current again for the other tests
+}
+
+TEST(EglPlatformTest, AMissingDeviceIndexIsAClearError) {
+    Diagnostics d;
+    gpu::ContextOptions o;
+    o.platform = gpu::EglPlatform::Device;
+    o.deviceIndex = 999;
+    EXPECT_EQ(gpu::EglContext::create(o, d), nullptr);
+    EXPECT_TRUE(d.has("PPG001")) << formatDiagnostics(d);
+    glContext();
 }
 
 } // namespace
