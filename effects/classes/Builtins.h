@@ -9,6 +9,9 @@ namespace ppfx::effects {
 void registerBuiltins(runtime::Registries& registries);
 
 // Per-file registration functions (one per class or generator family).
-void registerOldFilm(runtime::Registries& registries);
+void registerOldFilm(runtime::Registries& registries);     // OldFilm.cpp: class and film textures
+void registerControllers(runtime::Registries& registries); // Controllers.cpp: the original's controller table
+void registerAsciiGlyphs(runtime::Registries& registries); // AsciiGlyphs.cpp: the glyph atlas of ASCII
+void registerLayerMap(runtime::Registries& registries);    // LayerMap.cpp: the layer texture of Layer
 
 } // namespace ppfx::effects

@@ -123,7 +123,7 @@ RefImage oldFilm(const ReferenceInputs& in) {
 
 } // namespace
 
-void registerBuiltinReferences(ReferenceRegistry& r) {
+void registerColorReferences(ReferenceRegistry& r) {
     r.add("ColorInverse", inverse);
     r.add("ColorMonochrome", monochrome);
     r.add("ColorSepia", sepia);

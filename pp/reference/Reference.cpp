@@ -19,6 +19,13 @@ std::vector<std::string> ReferenceRegistry::names() const {
     return out;
 }
 
+void registerBuiltinReferences(ReferenceRegistry& registry) {
+    registerColorReferences(registry);
+    registerBlurReferences(registry);
+    registerPixelColorReferences(registry);
+    registerKernelWarpReferences(registry);
+}
+
 double param(const ReferenceInputs& in, const std::string& name, double fallback) {
     return in.params != nullptr ? in.params->scalar(name, fallback) : fallback;
 }

@@ -36,8 +36,12 @@ private:
     std::map<std::string, ReferenceFunction> functions_;
 };
 
-// The references of the shipped materials.
+// The references of the shipped materials: every family below.
 void registerBuiltinReferences(ReferenceRegistry& registry);
+void registerColorReferences(ReferenceRegistry& registry);       // ColorReferences.cpp: the first five
+void registerBlurReferences(ReferenceRegistry& registry);        // BlurReferences.cpp: filters, bloom, tone map
+void registerPixelColorReferences(ReferenceRegistry& registry);  // PixelColorReferences.cpp: per-pixel colour
+void registerKernelWarpReferences(ReferenceRegistry& registry);  // KernelWarpReferences.cpp: kernels, warps, ASCII
 
 // Parameter access with the material's defaults as fallbacks.
 double param(const ReferenceInputs& in, const std::string& name, double fallback);
