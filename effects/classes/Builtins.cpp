@@ -4,6 +4,9 @@ namespace ppfx::effects {
 
 void registerBuiltins(runtime::Registries& registries) {
     registerOldFilm(registries);
+    registerControllers(registries);
+    registerAsciiGlyphs(registries);
+    registerLayerMap(registries);
 }
 
 } // namespace ppfx::effects

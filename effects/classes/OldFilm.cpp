@@ -19,10 +19,11 @@ constexpr double kTimerPeriod = 4.0 * 3.14159265358979323846;
 
 class OldFilmController final : public runtime::PassController {
 public:
-    void update(const runtime::FrameTime& t, runtime::ParameterBlock& params) override {
-        const double scratch = 0.5 * t.time - std::floor(0.5 * t.time);
-        params.setFloats("ScratchPos", {scratch});
-        params.setFloats(std::string(builtin::Timer), {std::fmod(t.time, kTimerPeriod)});
+    void update(const runtime::FrameTime& t, const runtime::ParameterBlock& attributes,
+                const runtime::ControllerScope& scope) override {
+        scope.setAll("ScratchPos", {0.5 * t.time - std::floor(0.5 * t.time)});
+        const bool original = attributes.scalar("OriginalTimer", 0.0) != 0.0;
+        scope.setAll(std::string(builtin::Timer), {original ? 0.0 : std::fmod(t.time, kTimerPeriod)});
     }
 };
 
@@ -135,6 +136,11 @@ std::optional<image::Image> makeScratches(const std::map<std::string, std::strin
 void registerOldFilm(runtime::Registries& r) {
     r.classes.add({"PostProcessOldFilm",
                    "drives ScratchPos (frac(t/2)) and Timer (t mod 4 pi) of ColorOldFilm.mat from the clock",
+                   {{"OriginalTimer",
+                     format::ParamType::Integer,
+                     {0},
+                     "1 keeps Timer at 0 as the original did (no shudder, flicker or moving dust)"}},
+                   {},
                    [] { return std::make_unique<OldFilmController>(); }});
     r.textures.add({"OldFilmBlips", "dust specks on white, Size (default 128)", makeBlips});
     r.textures.add({"OldFilmScratches",

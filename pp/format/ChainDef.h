@@ -22,8 +22,19 @@ struct PassDef {
     SourceLocation classLocation;
 };
 
+// A special class attached to the chain: by <Pass Class="..."> (the seed's form; no attributes) or by the
+// extension <Controller Class="..."> whose parameter-style children set the class's attributes.
+struct ControllerDef {
+    std::string className;
+    std::vector<ParameterDef> attributes;
+    int pass = -1; // index of the Pass naming it, -1 for a <Controller> element
+    SourceLocation location;
+    SourceLocation classLocation;
+};
+
 struct ChainDef {
     std::string path;
+    std::vector<ControllerDef> controllers;       // in document order
     TextureFormat format = TextureFormat::R8G8B8; // the seed's default
     std::vector<PassDef> passes;
 };

@@ -81,6 +81,19 @@ std::optional<ChainDef> parseChainText(const std::string& path, const std::strin
     chain.path = path;
     const std::string baseDir = parentDir(path);
     pugi::xml_node firstGeneral;
+    auto checkClass = [&](const std::string& name, const SourceLocation& where) {
+        if (classes.known && classes.known(name)) {
+            return true;
+        }
+        std::string list;
+        for (const std::string& c : classes.all) {
+            list += (list.empty() ? "" : ", ") + c;
+        }
+        diags.error("PPC011", where,
+                    "unknown special pass class '" + name + "'" +
+                        (list.empty() ? std::string() : " (known: " + list + ")"));
+        return false;
+    };
     for (pugi::xml_node el : root.children()) {
         if (el.type() == pugi::node_pcdata &&
             std::string_view(el.value()).find_first_not_of(" \t\r\n") != std::string_view::npos) {
@@ -133,14 +146,12 @@ std::optional<ChainDef> parseChainText(const std::string& path, const std::strin
             if (pugi::xml_attribute cls = el.attribute("Class")) {
                 pass.className = cls.value();
                 pass.classLocation = doc->locate(el, cls);
-                if (!classes.known || !classes.known(pass.className)) {
-                    std::string list;
-                    for (const std::string& c : classes.all) {
-                        list += (list.empty() ? "" : ", ") + c;
-                    }
-                    diags.error("PPC011", pass.classLocation,
-                                "unknown special pass class '" + pass.className + "'" +
-                                    (list.empty() ? std::string() : " (known: " + list + ")"));
+                if (checkClass(pass.className, pass.classLocation)) {
+                    chain.controllers.push_back(ControllerDef{pass.className,
+                                                              {},
+                                                              static_cast<int>(chain.passes.size()),
+                                                              pass.location,
+                                                              pass.classLocation});
                 }
             }
             if (pugi::xml_attribute tf = el.attribute("TextureFormat")) {
@@ -157,6 +168,37 @@ std::optional<ChainDef> parseChainText(const std::string& path, const std::strin
                 }
             }
             chain.passes.push_back(std::move(pass));
+        } else if (name == "Controller") {
+            ControllerDef c;
+            c.location = doc->locate(el);
+            warnUnknownAttributes(*doc, el, {"Class"}, diags);
+            pugi::xml_attribute cls = el.attribute("Class");
+            if (!cls || *cls.value() == '\0') {
+                diags.error("PPC019", c.location,
+                            "<Controller> needs a Class attribute naming a special class");
+                continue;
+            }
+            c.className = cls.value();
+            c.classLocation = doc->locate(el, cls);
+            const bool known = checkClass(c.className, c.classLocation);
+            for (pugi::xml_node a : el.children()) {
+                if (a.type() == pugi::node_element) {
+                    if (auto p = parseParameter(*doc, a, baseDir, paths, diags)) {
+                        const std::string problem =
+                            known && classes.checkAttribute
+                                ? classes.checkAttribute(c.className, p->name, p->type)
+                                : "";
+                        if (!problem.empty()) {
+                            diags.error("PPC020", p->location, problem);
+                            continue;
+                        }
+                        c.attributes.push_back(std::move(*p));
+                    }
+                }
+            }
+            if (known) {
+                chain.controllers.push_back(std::move(c));
+            }
         } else {
             diags.error("PPC009", doc->locate(el),
                         "unknown element <" + std::string(name) +

@@ -14,6 +14,9 @@ namespace ppfx::format {
 struct ClassNames {
     std::function<bool(std::string_view)> known;
     std::vector<std::string> all;
+    // Checks a <Controller> attribute: empty when the class has it with that type, else what is wrong.
+    std::function<std::string(std::string_view cls, std::string_view attribute, ParamType type)>
+        checkAttribute;
 };
 
 std::optional<ChainDef> parseChainFile(const std::string& path, const SearchPaths& paths,

@@ -143,7 +143,6 @@ struct BoundTexture {
 
 struct PassGpu {
     std::shared_ptr<const gpu::Program> program; // shared by passes of the same shader variant
-    std::unique_ptr<PassController> controller;
     std::vector<BoundTexture> textures;
     format::TextureSource
         sourceSampler; // sampler state of SourceColor (from a <Texture Name="SourceColor"/>)
@@ -168,6 +167,8 @@ struct ChainInstance::Impl {
     format::SearchPaths paths;
     std::uint64_t seed = 0;
     std::vector<PassGpu> passes;
+    std::vector<std::unique_ptr<PassController>>
+        controllers; // per LoadedChain::controllers entry, may be null
     std::optional<gpu::Program> convert;
     gpu::VertexArrayHandle vao;
     std::vector<SlotGpu> slots;
@@ -340,11 +341,6 @@ std::unique_ptr<ChainInstance> ChainInstance::create(LoadedChain chain, const Re
                                 "' but the material declares no <Texture Name=\"" + uname + "\"> for it");
             }
         }
-        if (!lp.def.className.empty()) {
-            if (const PassClassInfo* ci = registries.classes.find(lp.def.className)) {
-                pg.controller = ci->create();
-            }
-        }
         impl->passes.push_back(std::move(pg));
     }
     {
@@ -356,6 +352,9 @@ std::unique_ptr<ChainInstance> ChainInstance::create(LoadedChain chain, const Re
     }
     if (diags.errorCount() > before || !impl->convert) {
         return nullptr;
+    }
+    for (const LoadedController& c : chain.controllers) {
+        impl->controllers.push_back(c.info != nullptr && c.info->create ? c.info->create() : nullptr);
     }
     impl->vao = gpu::createVertexArray();
     std::unique_ptr<ChainInstance> inst(new ChainInstance(std::move(impl)));
@@ -423,9 +422,10 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
         return 0;
     }
     reports_.assign(chain_.passes.size(), PassReport{});
-    for (std::size_t i = 0; i < chain_.passes.size(); ++i) {
-        if (im.passes[i].controller) {
-            im.passes[i].controller->update(time, chain_.passes[i].params);
+    for (std::size_t i = 0; i < chain_.controllers.size(); ++i) {
+        if (im.controllers[i]) {
+            im.controllers[i]->update(time, chain_.controllers[i].attributes,
+                                      chain_.scopeOf(chain_.controllers[i]));
         }
     }
     // Which scene textures (input = -1, ingest steps) are needed as rectangles.

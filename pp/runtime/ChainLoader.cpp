@@ -28,7 +28,80 @@ bool parseOverride(const std::string& text, ParamOverride& out, std::string& pro
     return true;
 }
 
+ControllerScope LoadedChain::scopeOf(const LoadedController& c) {
+    ControllerScope scope;
+    for (int i = c.firstPass; i < c.firstPass + c.passCount; ++i) {
+        scope.passes.push_back(&passes[static_cast<std::size_t>(i)].params);
+    }
+    return scope;
+}
+
+void configureControllers(LoadedChain& chain) {
+    for (const LoadedController& c : chain.controllers) {
+        const ControllerScope scope = chain.scopeOf(c);
+        for (std::size_t i = 0; i < scope.passes.size(); ++i) {
+            const bool last = i + 1 == scope.passes.size();
+            scope.setPass(i, "EffectWeight", {last ? c.attributes.scalar("EffectWeight", 1.0) : 1.0});
+        }
+        if (c.info != nullptr && c.info->configure) {
+            c.info->configure(c.attributes, scope);
+        }
+    }
+}
+
+namespace {
+
+const AttributeDef* findAttribute(const PassClassInfo& info, const std::string& name) {
+    for (const AttributeDef& a : info.attributes) {
+        if (a.name == name) {
+            return &a;
+        }
+    }
+    return nullptr;
+}
+
+std::string attributeList(const PassClassInfo& info) {
+    std::string list;
+    for (const AttributeDef& a : info.attributes) {
+        list += (list.empty() ? "" : ", ") + a.name;
+    }
+    return list;
+}
+
+bool applyControllerOverride(LoadedChain& chain, const ParamOverride& o, Diagnostics& diags) {
+    const SourceLocation where{"--set " + o.target + "." + o.param, 0, 0};
+    for (LoadedController& c : chain.controllers) {
+        if (c.className != o.target) {
+            continue;
+        }
+        const AttributeDef* a = findAttribute(*c.info, o.param);
+        if (a == nullptr) {
+            diags.error("PPR007", where,
+                        "class " + o.target + " has no attribute '" + o.param + "' (it has " +
+                            attributeList(*c.info) + ")");
+            return false;
+        }
+        ParamValue v;
+        v.type = a->type;
+        v.origin = where;
+        std::string problem;
+        if (!format::parseValues(o.value, a->type, v.values, problem)) {
+            diags.error("PPR007", where, problem);
+            return false;
+        }
+        c.attributes.set(o.param, v, problem);
+    }
+    return true;
+}
+
+} // namespace
+
 bool applyOverride(LoadedChain& chain, const ParamOverride& o, Diagnostics& diags) {
+    for (const LoadedController& c : chain.controllers) {
+        if (c.className == o.target) {
+            return applyControllerOverride(chain, o, diags);
+        }
+    }
     const SourceLocation where{"--set " + o.target + "." + o.param, 0, 0};
     bool isIndex = !o.target.empty() && o.target.find_first_not_of("0123456789") == std::string::npos;
     int matched = 0;
@@ -86,6 +159,20 @@ std::optional<LoadedChain> loadChains(const std::vector<std::string>& chainFiles
     format::ClassNames classes;
     classes.known = [&](std::string_view n) { return registries.classes.find(n) != nullptr; };
     classes.all = registries.classes.names();
+    classes.checkAttribute = [&](std::string_view cls, std::string_view attr,
+                                 format::ParamType type) -> std::string {
+        const PassClassInfo* info = registries.classes.find(cls);
+        const AttributeDef* def = info == nullptr ? nullptr : findAttribute(*info, std::string(attr));
+        if (def == nullptr) {
+            return "class " + std::string(cls) + " has no attribute '" + std::string(attr) + "' (it has " +
+                   (info == nullptr ? std::string() : attributeList(*info)) + ")";
+        }
+        if (def->type != type) {
+            return "attribute '" + std::string(attr) + "' of " + std::string(cls) + " is a " +
+                   format::paramTypeName(def->type) + ", not a " + format::paramTypeName(type);
+        }
+        return {};
+    };
 
     LoadedChain out;
     std::map<std::string, std::shared_ptr<const format::MaterialDef>> cache; // each file parsed once
@@ -94,6 +181,7 @@ std::optional<LoadedChain> loadChains(const std::vector<std::string>& chainFiles
         if (!chain) {
             continue;
         }
+        const int firstPass = static_cast<int>(out.passes.size());
         for (const format::PassDef& pd : chain->passes) {
             LoadedPass lp;
             lp.def = pd;
@@ -139,13 +227,84 @@ std::optional<LoadedChain> loadChains(const std::vector<std::string>& chainFiles
             }
             out.passes.push_back(std::move(lp));
         }
+        const int chainPasses = static_cast<int>(out.passes.size()) - firstPass;
+        for (const format::ControllerDef& cd : chain->controllers) {
+            LoadedController lc;
+            lc.className = cd.className;
+            lc.info = registries.classes.find(cd.className);
+            lc.firstPass = firstPass;
+            lc.passCount = chainPasses;
+            lc.location = cd.location;
+            if (lc.info == nullptr) {
+                continue; // reported by the parser
+            }
+            for (const AttributeDef& a : lc.info->attributes) {
+                ParamValue v;
+                v.type = a.type;
+                v.values = a.defaults;
+                std::string problem;
+                lc.attributes.set(a.name, v, problem);
+            }
+            for (const format::ParameterDef& a : cd.attributes) {
+                const AttributeDef* def = findAttribute(*lc.info, a.name);
+                if (def == nullptr) {
+                    diags.error("PPC020", a.location,
+                                "class " + cd.className + " has no attribute '" + a.name + "' (it has " +
+                                    attributeList(*lc.info) + ")");
+                    continue;
+                }
+                if (def->type != a.type) {
+                    diags.error("PPC020", a.location,
+                                "attribute '" + a.name + "' of " + cd.className + " is a " +
+                                    format::paramTypeName(def->type) + ", not a " +
+                                    format::paramTypeName(a.type));
+                    continue;
+                }
+                std::string problem;
+                lc.attributes.set(a.name, ParamValue{a.type, a.values, a.texture, a.location}, problem);
+            }
+            out.controllers.push_back(std::move(lc));
+        }
         out.chains.push_back(std::move(*chain));
     }
     if (diags.errorCount() > before) {
         return std::nullopt;
     }
+    // Controller attributes first, then the controllers' pushes, then the passes' own --set values, so what a
+    // user sets on a pass wins over what a controller derives.
+    auto isControllerTarget = [&](const ParamOverride& o) {
+        for (const LoadedController& c : out.controllers) {
+            if (c.className == o.target) {
+                return true;
+            }
+        }
+        return false;
+    };
     for (const ParamOverride& o : overrides) {
-        applyOverride(out, o, diags);
+        if (isControllerTarget(o)) {
+            applyOverride(out, o, diags);
+        }
+    }
+    configureControllers(out);
+    // Controllers derive scales from their attributes (Strength, LetterSize, ...): hold those to the same
+    // rule as scales written in a material.
+    for (const LoadedController& c : out.controllers) {
+        for (int i = c.firstPass; i < c.firstPass + c.passCount; ++i) {
+            for (const char* axis : {"ScaleX", "ScaleY", "fScaleX", "fScaleY"}) {
+                const ParamValue* v = out.passes[static_cast<std::size_t>(i)].params.find(axis);
+                if (v != nullptr && !(v->values[0] > 0.0 && v->values[0] <= 1e4)) {
+                    diags.error("PPM016", c.location,
+                                c.className + " sets " + axis + " of pass " +
+                                    std::to_string(i - c.firstPass) + " to " + std::to_string(v->values[0]) +
+                                    ", outside (0, 10000]");
+                }
+            }
+        }
+    }
+    for (const ParamOverride& o : overrides) {
+        if (!isControllerTarget(o)) {
+            applyOverride(out, o, diags);
+        }
     }
     if (diags.errorCount() > before) {
         return std::nullopt;

@@ -23,13 +23,34 @@ struct LoadedPass {
     [[nodiscard]] std::string name() const; // material file stem, e.g. "ColorInverse"
 };
 
+// A special class attached to one chain, with its attributes resolved (class defaults, then the .pp, then
+// --set).
+struct LoadedController {
+    std::string className;
+    const PassClassInfo* info =
+        nullptr; // in the Registries given to loadChains (which must outlive the chain)
+    ParameterBlock attributes;
+    int firstPass = 0; // its chain's passes: [firstPass, firstPass + passCount) of LoadedChain::passes
+    int passCount = 0;
+    SourceLocation location;
+};
+
 struct LoadedChain {
     std::vector<format::ChainDef> chains;
     std::vector<LoadedPass> passes; // all chains' passes in order
+    std::vector<LoadedController> controllers;
+
+    // The passes a controller acts on, as pointers into passes (valid until passes is resized).
+    [[nodiscard]] ControllerScope scopeOf(const LoadedController& c);
 };
 
-// A --set override: TARGET.PARAM=VALUE where TARGET is a material stem (every pass of that material) or a
-// 0-based pass index.
+// The static part of every controller: the EffectWeight rule (1 on every pass but the chain's last, which
+// gets the controller's EffectWeight), then the class's own pushes. loadChains calls it; call it again after
+// changing attributes (the viewer does).
+void configureControllers(LoadedChain& chain);
+
+// A --set override: TARGET.PARAM=VALUE where TARGET is a material stem (every pass of that material), a
+// 0-based pass index, or a special class name (an attribute of every controller of that class).
 struct ParamOverride {
     std::string target;
     std::string param;

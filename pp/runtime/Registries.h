@@ -3,6 +3,7 @@
 #pragma once
 
 #include "base/Diagnostic.h"
+#include "format/MaterialDef.h"
 #include "image/Image.h"
 #include "runtime/ParameterBlock.h"
 
@@ -24,17 +25,46 @@ struct FrameTime {
     std::uint64_t seed = 0; // for anything random
 };
 
-// Drives the parameters of one pass per frame (the original's SNMPostProcess* controllers).
+// The passes a controller acts on: those of the .pp file it is declared in, in order (P[0], P[1], ...).
+struct ControllerScope {
+    std::vector<ParameterBlock*> passes;
+
+    // "all X": every pass whose parameters hold X (the original's rule). Returns how many were set.
+    int setAll(const std::string& name, const std::vector<double>& values) const;
+    // "P[i].X": pass i, when it holds X (or always, for the scale annotations).
+    void setPass(std::size_t i, const std::string& name, const std::vector<double>& values) const;
+    // P[i].ScaleX/ScaleY.
+    void setScale(std::size_t i, double sx, double sy) const;
+};
+
+// A controller's attribute: a typed value with a default, settable in the .pp (<Controller> children) and
+// with
+// --set CLASS.ATTRIBUTE=VALUE.
+struct AttributeDef {
+    std::string name;
+    format::ParamType type = format::ParamType::Float;
+    std::vector<double> defaults;
+    std::string description;
+};
+
+// The per-frame part of a controller (timers). The static part (scales, same-name pushes, the EffectWeight
+// rule) runs once at load, in PassClassInfo::configure, so plans and `ppfx explain` already see it.
 class PassController {
 public:
     virtual ~PassController() = default;
-    // Called before the pass runs in every frame; writes the parameters it owns.
-    virtual void update(const FrameTime& time, ParameterBlock& params) = 0;
+    virtual void update(const FrameTime& time, const ParameterBlock& attributes,
+                        const ControllerScope& scope) = 0;
 };
 
+// A special pass class (the original's SNMPostProcess* controllers). Named by Pass/@Class or <Controller
+// Class>.
 struct PassClassInfo {
     std::string name;
     std::string description;
+    std::vector<AttributeDef> attributes; // EffectWeight (Float, 1) is added to every class by the registry
+    // Static pushes from the attributes into the scope's passes; may be empty.
+    std::function<void(const ParameterBlock& attributes, const ControllerScope& scope)> configure;
+    // The per-frame part; may be empty.
     std::function<std::unique_ptr<PassController>()> create;
 };
 
