@@ -1,6 +1,7 @@
 #include "format/ChainParser.h"
 
 #include "base/SourceText.h"
+#include "format/MaterialResolver.h"
 #include "format/ParameterParser.h"
 #include "format/XmlDocument.h"
 
@@ -135,12 +136,16 @@ std::optional<ChainDef> parseChainText(const std::string& path, const std::strin
             } else {
                 pass.materialRef = mat.value();
                 pass.materialLocation = doc->locate(el, mat);
-                if (auto r = resolveFile(pass.materialRef, baseDir, paths.materialRoots)) {
-                    pass.materialPath = *r;
+                std::string lookedFor;
+                if (auto r = resolveMaterial(pass.materialRef, baseDir, paths, lookedFor)) {
+                    pass.materialPath = r->path;
                 } else {
                     diags.error("PPC013", pass.materialLocation,
-                                "material not found: '" + pass.materialRef +
-                                    "' (looked beside the chain and in the material roots)");
+                                "material not found: '" + pass.materialRef + "'" +
+                                    (lookedFor != pass.materialRef
+                                         ? " (the original's effect; looked for '" + lookedFor + "')"
+                                         : "") +
+                                    " (looked beside the chain and in the material roots)");
                 }
             }
             if (pugi::xml_attribute cls = el.attribute("Class")) {

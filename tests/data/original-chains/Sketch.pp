@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<PostProcess Version="1">
+	<Pass Material="Data/Effects/PostProcess/EdgeDetect.plfx" />
+	<Pass Material="Data/Effects/PostProcess/Inverse.plfx" />
+</PostProcess>
