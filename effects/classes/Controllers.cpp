@@ -124,7 +124,8 @@ std::vector<Spec> specs() {
          Timer::Plain},
         {"PostProcessDiagonalBlur",
          "diagonal blur",
-         {{"ColorScale", P::Float, {4}},
+         // [QUIRK] changed: the original divided its 5 taps by 4 (25 % brighter); 5 keeps brightness.
+         {{"ColorScale", P::Float, {5}},
           {"PixelKernel0", P::Float2, {2, 2}, "PixelKernel[0]"},
           {"PixelKernel1", P::Float2, {4, 4}, "PixelKernel[1]"},
           {"PixelKernel2", P::Float2, {-6, 6}, "PixelKernel[2]"},
