@@ -5,7 +5,7 @@ PRESET_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 JOBS ?= $(shell nproc)
 DEMO_OUT ?= $(BUILD)/demo/sample-seed-example.png
 
-.PHONY: all setup configure build demo test clean format
+.PHONY: all setup configure build demo test gallery clean format
 
 all: build
 
@@ -27,6 +27,10 @@ demo: build
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600
+
+# Renders every effect on the shipped photo and HDR image into docs/gallery/ (contact sheets + one image each).
+gallery: build
+	bash cmake/gallery.sh $(BUILD)
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.h')

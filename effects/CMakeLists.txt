@@ -4,3 +4,7 @@ file(GLOB PPFX_EFFECT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/clas
 add_library(ppfx_effects STATIC ${PPFX_EFFECT_SOURCES})
 target_include_directories(ppfx_effects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ppfx_effects PUBLIC ppfx_core)
+
+# AsciiGlyphs rasterizes its glyph ramp from a system font (Debian: libfreetype-dev, fonts-dejavu-core).
+find_package(Freetype REQUIRED)
+target_link_libraries(ppfx_effects PRIVATE Freetype::Freetype)

@@ -21,3 +21,13 @@ vec4 ppfx_bilinear(sampler2D s, vec2 uv, bool repeat) {
 
 vec4 ppfx_bilinearClamp(sampler2D s, vec2 uv) { return ppfx_bilinear(s, uv, false); }
 vec4 ppfx_bilinearRepeat(sampler2D s, vec2 uv) { return ppfx_bilinear(s, uv, true); }
+
+// This pixel of s. When s has the target's size (a pass without a scale), the pixel centre is a texel centre:
+// fetch it exactly instead of filtering at the interpolated uv, whose float32 rounding mixes in about 1e-6 of the
+// neighbours, which steep formulas (Bleach, Squisher, thresholds) amplify.
+vec4 ppfx_texelAtPixel(sampler2D s, vec2 uv, vec2 targetSize) {
+    if (textureSize(s, 0) == ivec2(targetSize)) {
+        return texelFetch(s, ivec2(gl_FragCoord.xy), 0);
+    }
+    return texture(s, uv);
+}

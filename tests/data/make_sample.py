@@ -3,7 +3,12 @@
 hills, a house, a colour chart and fine stripes (edges of every orientation and contrast, smooth gradients,
 saturated and grey patches). Made by the ppfx project from these formulas alone; released under CC0 1.0.
 
-Run: python3 tests/data/make_sample.py tests/data/sample.png"""
+Run: python3 tests/data/make_sample.py tests/data/sample.png
+     python3 tests/data/make_sample.py --hdr tests/data/sample-hdr.hdr   (then: oiiotool sample-hdr.hdr -d half
+     --compression zip -o tests/data/sample-hdr.exr)
+
+The HDR version is the same picture in linear light with a real dynamic range: sky up to ~3, the sun at 2000, its
+halo falling off over two decades, deep shadows near 0.01; all within half-float range."""
 import math
 import struct
 import sys
@@ -60,6 +65,41 @@ def pixel(x, y):
     return clamp(r), clamp(g), clamp(b)
 
 
+def srgb_to_linear(e):
+    e /= 255.0
+    return e / 12.92 if e <= 0.04045 else ((e + 0.055) / 1.055) ** 2.4
+
+
+def hdr_pixel(x, y):
+    r, g, b = (srgb_to_linear(c) for c in pixel(x, y))
+    d = math.hypot(x - 600, y - 110)
+    if d < 45:
+        k = 2000.0
+    elif d < 110:
+        k = 1.0 + 60.0 * ((110 - d) / 65.0) ** 3
+    elif y < 330:
+        k = 3.0  # the sky is brighter than paper white
+    else:
+        k = 0.6 if 120 <= x < 260 and 300 <= y < 420 else 0.35  # the ground lies in shade
+    return r * k, g * k, b * k
+
+
+def rgbe(r, g, b):
+    m = max(r, g, b)
+    if m < 1e-32:
+        return bytes((0, 0, 0, 0))
+    e = math.frexp(m)[1]
+    f = 256.0 / (2.0 ** e)
+    return bytes((int(r * f), int(g * f), int(b * f), e + 128))
+
+
+def write_hdr(path):
+    with open(path, "wb") as f:
+        f.write(b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y %d +X %d\n" % (H, W))
+        for y in range(H):
+            f.write(b"".join(rgbe(*hdr_pixel(x, y)) for x in range(W)))
+
+
 def main(path):
     rows = bytearray()
     for y in range(H):
@@ -78,4 +118,7 @@ def main(path):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "sample.png")
+    if len(sys.argv) > 2 and sys.argv[1] == "--hdr":
+        write_hdr(sys.argv[2])
+    else:
+        main(sys.argv[1] if len(sys.argv) > 1 else "sample.png")

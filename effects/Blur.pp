@@ -1,0 +1,8 @@
+<?xml version="1.0"?>
+<PostProcess Version="1">
+  <General TextureFormat="R8G8B8" />
+  <Pass Material="PostProcess/ColorDownFilter4.mat" />
+  <Pass Material="PostProcess/ColorGBlurH.mat" />
+  <Pass Material="PostProcess/ColorGBlurV.mat" />
+  <Pass Material="PostProcess/ColorUpFilter4.mat" />
+</PostProcess>

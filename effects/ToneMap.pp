@@ -1,0 +1,5 @@
+<?xml version="1.0"?>
+<PostProcess Version="1">
+  <General TextureFormat="R16G16B16A16F" />
+  <Pass Material="PostProcess/ColorToneMap.mat" />
+</PostProcess>
