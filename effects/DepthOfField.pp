@@ -1,6 +1,7 @@
 <?xml version="1.0"?>
 <PostProcess Version="1">
   <General TextureFormat="R8G8B8A8" />
+  <Controller Class="PostProcessDepthOfField" />
   <Pass Material="PostProcess/ColorDownFilter4.mat" />
   <Pass Material="PostProcess/ColorGBlurH.mat" />
   <Pass Material="PostProcess/ColorGBlurV.mat" />

@@ -1,6 +1,7 @@
 <?xml version="1.0"?>
 <PostProcess Version="1">
   <General TextureFormat="R8G8B8A8" />
+  <Controller Class="PostProcessGlow" />
   <Pass Material="PostProcess/ColorDownFilter8.mat" />
   <Pass Material="PostProcess/ColorBrightGlowPass.mat" />
   <Pass Material="PostProcess/ColorBloomH.mat" />

@@ -8,8 +8,9 @@ set(PPFX_CLI_COMMON_SOURCES
   ${PPFX_CLI_TEST_DIR}/CliSupport.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/support/TestSupport.cpp)
 
-function(ppfx_add_cli_test_executable name source labels)
-  add_executable(${name} ${PPFX_CLI_TEST_DIR}/${source} ${PPFX_CLI_COMMON_SOURCES})
+function(ppfx_add_cli_test_executable name labels)
+  list(TRANSFORM ARGN PREPEND ${PPFX_CLI_TEST_DIR}/)
+  add_executable(${name} ${ARGN} ${PPFX_CLI_COMMON_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${PPFX_CLI_TEST_DIR})
   target_link_libraries(${name} PRIVATE ppfx_core nlohmann_json::nlohmann_json GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
@@ -30,5 +31,5 @@ function(ppfx_add_cli_test_executable name source labels)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_script})
 endfunction()
 
-ppfx_add_cli_test_executable(ppfx_cli_gl_tests CliGlTests.cpp "cli;gl")
-ppfx_add_cli_test_executable(ppfx_cli_cpu_tests CliCpuTests.cpp "cli;cpu")
+ppfx_add_cli_test_executable(ppfx_cli_gl_tests "cli;gl" CliGlTests.cpp EffectLibraryCliTests.cpp)
+ppfx_add_cli_test_executable(ppfx_cli_cpu_tests "cli;cpu" CliCpuTests.cpp)

@@ -76,7 +76,7 @@ def hdr_pixel(x, y):
     if d < 45:
         k = 2000.0
     elif d < 110:
-        k = 1.0 + 60.0 * ((110 - d) / 65.0) ** 3
+        k = 3.0 + 60.0 * ((110 - d) / 65.0) ** 3  # continuous with the sky (3) at the halo edge
     elif y < 330:
         k = 3.0  # the sky is brighter than paper white
     else:
