@@ -40,12 +40,20 @@ std::optional<ChainRun> runChain(const std::vector<std::string>& chainFiles, con
                                  const runtime::FrameTime& time, int channels) {
     glContext();
     Diagnostics diags;
-    ChainRun run;
     auto chain = runtime::loadChains(chainFiles, searchPaths(), registries(), {}, diags);
     if (!chain) {
         ADD_FAILURE() << formatDiagnostics(diags);
         return std::nullopt;
     }
+    return runLoadedChain(std::move(*chain), input, time, channels);
+}
+
+std::optional<ChainRun> runLoadedChain(runtime::LoadedChain loaded, const image::Image& input,
+                                       const runtime::FrameTime& time, int channels) {
+    glContext();
+    Diagnostics diags;
+    ChainRun run;
+    std::optional<runtime::LoadedChain> chain(std::move(loaded));
     const bool floatOut = !chain->passes.empty() && format::isFloatFormat(chain->passes.back().format);
     const bool floatIn = image::isFloat(input.type);
     plan::PlanOptions po;

@@ -35,6 +35,10 @@ struct ChainRun {
 std::optional<ChainRun> runChain(const std::vector<std::string>& chainFiles, const image::Image& input,
                                  const runtime::FrameTime& time = {}, int channels = 4);
 
+// The same for a chain already loaded (tests that edit a LoadedChain, e.g. to run a prefix of it).
+std::optional<ChainRun> runLoadedChain(runtime::LoadedChain chain, const image::Image& input,
+                                       const runtime::FrameTime& time = {}, int channels = 4);
+
 // Deterministic test pictures: smooth ramps, hard edges and hashed noise; values in [lo, hi].
 image::Image makePattern(int w, int h, int channels, image::PixelType type, double lo = 0.0, double hi = 1.0,
                          unsigned seed = 1);

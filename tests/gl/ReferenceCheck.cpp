@@ -67,52 +67,65 @@ ReferenceResult checkAgainstReference(const ReferenceCase& c) {
     const bool floatFormat = c.format.find('F') != std::string::npos;
     const bool alpha = c.format != "R8G8B8";
     static int counter = 0;
-    const std::string dir = scratchDir("ref-" + c.material + "-" + c.format + "-" + std::to_string(counter++)).string();
+    const std::string dir =
+        scratchDir("ref-" + c.material + "-" + c.format + "-" + std::to_string(counter++)).string();
     std::string pass = "  <Pass " + (c.className.empty() ? std::string() : "Class=\"" + c.className + "\" ") +
                        "Material=\"PostProcess/" + c.material + ".mat\">\n";
     for (const std::string& o : c.overrides) {
         pass += "    " + o + "\n";
     }
     pass += "  </Pass>\n";
-    const std::string chain =
-        writeFile(std::filesystem::path(dir) / "c.pp", "<?xml version=\"1.0\"?>\n<PostProcess Version=\"1\">\n"
-                                                      "  <General TextureFormat=\"" + c.format + "\"/>\n" + pass +
-                                                      "</PostProcess>\n")
-            .string();
+    const std::string chain = writeFile(std::filesystem::path(dir) / "c.pp",
+                                        "<?xml version=\"1.0\"?>\n<PostProcess Version=\"1\">\n"
+                                        "  <General TextureFormat=\"" +
+                                            c.format + "\"/>\n" + pass + "</PostProcess>\n")
+                                  .string();
     const double lo = floatFormat && c.floatRangeDefault ? -0.5 : c.lo;
     const double hi = floatFormat && c.floatRangeDefault ? 2.5 : c.hi;
-    image::Image input = floatFormat ? makePattern(c.width, c.height, 4, image::PixelType::F32, lo, hi)
-                                     : makePattern(c.width, c.height, alpha ? 4 : 3, image::PixelType::U8, lo, hi);
+    image::Image input = floatFormat
+                             ? makePattern(c.width, c.height, 4, image::PixelType::F32, lo, hi)
+                             : makePattern(c.width, c.height, alpha ? 4 : 3, image::PixelType::U8, lo, hi);
     std::optional<ChainRun> run = runChain({chain}, input, c.time, alpha ? 4 : 3);
     if (!run) {
         ADD_FAILURE() << "the chain did not run";
         result.failures = 1;
         return result;
     }
+    const reference::RefImage source = reference::fromImage(input);
+    return checkPass(run->instance->chain().passes[0], c.format, source, source, run->ref, c.time.seed);
+}
+
+ReferenceResult checkPass(const runtime::LoadedPass& pass, const std::string& format,
+                          const reference::RefImage& source, const reference::RefImage& scene,
+                          const reference::RefImage& gpu, std::uint64_t seed) {
+    ReferenceResult result;
+    const std::string material = pass.name();
+    const bool floatFormat = format.find('F') != std::string::npos;
+    const bool alpha = format != "R8G8B8";
     reference::ReferenceRegistry refs;
     reference::registerBuiltinReferences(refs);
-    const reference::ReferenceFunction* fn = refs.find(c.material);
+    const reference::ReferenceFunction* fn = refs.find(material);
     if (fn == nullptr) {
-        ADD_FAILURE() << "no reference registered for " << c.material;
+        ADD_FAILURE() << "no reference registered for " << material;
         result.failures = 1;
         return result;
     }
-    const runtime::LoadedPass& lp = run->instance->chain().passes[0];
-    reference::RefImage source = reference::fromImage(input);
     reference::ReferenceInputs in;
     in.source = &source;
-    in.scene = &source;
-    in.params = &lp.params;
-    in.width = run->output.width;
-    in.height = run->output.height;
-    for (const auto& [name, value] : lp.params.all()) {
+    in.scene = &scene;
+    in.params = &pass.params;
+    in.width = gpu.width;
+    in.height = gpu.height;
+    for (const auto& [name, value] : pass.params.all()) {
         if (value.type != format::ParamType::Texture || name == "SourceColor" || name == "SceneColor") {
             continue;
         }
         Diagnostics d;
         std::optional<image::Image> img;
         if (!value.texture.generator.empty()) {
-            img = registries().textures.find(value.texture.generator)->generate(value.texture.args, c.time.seed, {}, d);
+            img = registries()
+                      .textures.find(value.texture.generator)
+                      ->generate(value.texture.args, seed, {}, d);
         } else {
             img = image::readImage(value.texture.file, d);
         }
@@ -124,13 +137,13 @@ ReferenceResult checkAgainstReference(const ReferenceCase& c) {
         in.textures[name] = reference::fromImage(*img);
     }
     const reference::RefImage expected = (*fn)(in);
-    if (expected.width != run->output.width || expected.height != run->output.height) {
-        ADD_FAILURE() << c.material << ": reference is " << expected.width << "x" << expected.height << ", GPU "
-                      << run->output.width << "x" << run->output.height;
+    if (expected.width != gpu.width || expected.height != gpu.height) {
+        ADD_FAILURE() << material << ": reference is " << expected.width << "x" << expected.height << ", GPU "
+                      << gpu.width << "x" << gpu.height;
         result.failures = 1;
         return result;
     }
-    const Tolerance tol = toleranceFor(c.material, c.format);
+    const Tolerance tol = toleranceFor(material, format);
     for (int y = 0; y < expected.height; ++y) {
         for (int x = 0; x < expected.width; ++x) {
             for (int k = 0; k < (alpha ? 4 : 3); ++k) {
@@ -138,25 +151,25 @@ ReferenceResult checkAgainstReference(const ReferenceCase& c) {
                 if (!floatFormat) {
                     e = std::isnan(e) ? e : std::clamp(e, 0.0, 1.0); // 8-bit targets store [0,1]
                 }
-                if (c.format == "R16G16B16A16F") {
+                if (format == "R16G16B16A16F") {
                     e = reference::quantizeHalf(e);
                 }
-                const double got = run->ref.at(x, y)[k];
+                const double got = gpu.at(x, y)[k];
                 const double err = std::isnan(e) && std::isnan(got) ? 0.0 : std::fabs(got - e);
                 const double limit = tol.maxAbs + tol.relative * std::max(1.0, std::fabs(e));
                 if (std::isfinite(err)) {
                     result.worst = std::max(result.worst, err);
                 }
                 if (!(err <= limit) && ++result.failures <= 5) {
-                    ADD_FAILURE() << c.material << " " << c.format << " pixel (" << x << "," << y << ") channel " << k
-                                  << ": gpu " << got << ", reference " << e << ", error " << err << " > " << limit
-                                  << " (" << tol.why << ")";
+                    ADD_FAILURE() << material << " " << format << " pixel (" << x << "," << y << ") channel "
+                                  << k << ": gpu " << got << ", reference " << e << ", error " << err << " > "
+                                  << limit << " (" << tol.why << ")";
                 }
             }
         }
     }
-    std::printf("[  error   ] %s %s max abs %.3g (limit %.3g)\n", c.material.c_str(), c.format.c_str(), result.worst,
-                tol.maxAbs + tol.relative);
+    std::printf("[  error   ] %s %s max abs %.3g (limit %.3g)\n", material.c_str(), format.c_str(),
+                result.worst, tol.maxAbs + tol.relative);
     return result;
 }
 

@@ -1,7 +1,10 @@
-// Holding a material to its float64 reference: run it as a one-pass chain on a test pattern, run its registered
-// reference on the same input, compare every pixel under the tolerance kept as data in tests/data/tolerances/.
+// Holding a material to its float64 reference: run it as a one-pass chain on a test pattern, run its
+// registered reference on the same input, compare every pixel under the tolerance kept as data in
+// tests/data/tolerances/.
 #pragma once
 
+#include "reference/RefImage.h"
+#include "runtime/ChainLoader.h"
 #include "runtime/Registries.h"
 
 #include <string>
@@ -22,10 +25,12 @@ struct ReferenceCase {
     std::string material;  // file stem under materials/PostProcess/, e.g. "ColorSepia"
     std::string format;    // R8G8B8, R8G8B8A8, R16G16B16A16F, R32G32B32A32F
     std::string className; // Pass/@Class, if any
-    std::vector<std::string> overrides; // parameter elements put inside the Pass, e.g. <Float Name="Desat">0.2</Float>
+    std::vector<std::string>
+        overrides; // parameter elements put inside the Pass, e.g. <Float Name="Desat">0.2</Float>
     int width = 37;
     int height = 23;
-    double lo = 0.0; // input pattern range; float formats default to [-0.5, 2.5] when lo == hi == 0 is not set
+    double lo =
+        0.0; // input pattern range; float formats default to [-0.5, 2.5] when lo == hi == 0 is not set
     double hi = 1.0;
     bool floatRangeDefault = true; // float formats use [-0.5, 2.5] unless false
     runtime::FrameTime time = {0.73, 1.0 / 25.0, 18, 5};
@@ -36,9 +41,15 @@ struct ReferenceResult {
     long failures = 0; // channels beyond the tolerance
 };
 
-// Runs the case (adding GoogleTest failures for the first mismatches) and prints "[  error   ] ..." with the worst
-// error and the limit, so test logs double as a precision record.
+// Runs the case (adding GoogleTest failures for the first mismatches) and prints "[  error   ] ..." with the
+// worst error and the limit, so test logs double as a precision record.
 ReferenceResult checkAgainstReference(const ReferenceCase& c);
+
+// Compares one pass's GPU output (bottom-up RGBA, as ChainRun::ref) with its reference run on the given
+// source and scene, with the pass's own parameter values (after its class's pushes and this frame's updates).
+ReferenceResult checkPass(const runtime::LoadedPass& pass, const std::string& format,
+                          const reference::RefImage& source, const reference::RefImage& scene,
+                          const reference::RefImage& gpu, std::uint64_t seed);
 
 // The four chain formats.
 const std::vector<std::string>& allFormats();
