@@ -4,6 +4,7 @@
 // alone. Radially symmetric and without randomness: the seed does not change it. Argument: Size (default
 // 256).
 #include "classes/Builtins.h"
+#include "classes/GeneratorArgs.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,19 +25,9 @@ double mixd(double a, double b, double t) {
 
 std::optional<image::Image> makeLayerSpot(const std::map<std::string, std::string>& args, std::uint64_t,
                                           const SourceLocation& where, Diagnostics& diags) {
-    int size = 256;
-    for (const auto& [k, v] : args) {
-        if (k != "Size") {
-            diags.error("PPM013", where, "unknown argument '" + k + "' of LayerSpot (only Size is known)");
-            return std::nullopt;
-        }
-        char* end = nullptr;
-        const long s = std::strtol(v.c_str(), &end, 10);
-        if (end == v.c_str() || *end != '\0' || s < 4 || s > 4096) {
-            diags.error("PPM013", where, "LayerSpot: Size must be an integer in [4, 4096], got '" + v + "'");
-            return std::nullopt;
-        }
-        size = static_cast<int>(s);
+    int size = 0;
+    if (!squareSizeArgument(args, "LayerSpot", 256, size, where, diags)) {
+        return std::nullopt;
     }
     image::Image img = image::Image::allocate(size, size, 4, image::PixelType::U8, image::Encoding::Linear);
     const double core[3] = {1.0, 0.97, 0.88};

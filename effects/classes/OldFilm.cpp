@@ -6,6 +6,7 @@
 // (150, 10, 1.5, 30, 20 and 1 rad/s) completes a whole number of periods in 4*pi seconds, so the wrap changes
 // no pixel while keeping float precision bounded on long sequences.
 #include "classes/Builtins.h"
+#include "classes/GeneratorArgs.h"
 #include "format/BuiltinNames.h"
 
 #include <cmath>
@@ -27,26 +28,6 @@ public:
     }
 };
 
-bool sizeArg(const std::map<std::string, std::string>& args, int fallback, int& out,
-             const SourceLocation& where, Diagnostics& diags) {
-    out = fallback;
-    for (const auto& [k, v] : args) {
-        if (k != "Size") {
-            diags.error("PPM013", where,
-                        "unknown argument '" + k + "' of an OldFilm texture (only Size is known)");
-            return false;
-        }
-        char* end = nullptr;
-        const long s = std::strtol(v.c_str(), &end, 10);
-        if (end == v.c_str() || *end != '\0' || s < 4 || s > 4096) {
-            diags.error("PPM013", where, "Size must be an integer in [4, 4096], got '" + v + "'");
-            return false;
-        }
-        out = static_cast<int>(s);
-    }
-    return true;
-}
-
 void putGray(image::Image& img, int x, int y, float v) {
     for (int c = 0; c < 3; ++c) {
         img.store(x, y, c, v);
@@ -59,7 +40,7 @@ void putGray(image::Image& img, int x, int y, float v) {
 std::optional<image::Image> makeBlips(const std::map<std::string, std::string>& args, std::uint64_t seed,
                                       const SourceLocation& where, Diagnostics& diags) {
     int size = 0;
-    if (!sizeArg(args, 128, size, where, diags)) {
+    if (!squareSizeArgument(args, "OldFilmBlips", 128, size, where, diags)) {
         return std::nullopt;
     }
     image::Image img = image::Image::allocate(size, size, 4, image::PixelType::U8, image::Encoding::Linear);
@@ -97,7 +78,7 @@ std::optional<image::Image> makeBlips(const std::map<std::string, std::string>& 
 std::optional<image::Image> makeScratches(const std::map<std::string, std::string>& args, std::uint64_t seed,
                                           const SourceLocation& where, Diagnostics& diags) {
     int size = 0;
-    if (!sizeArg(args, 256, size, where, diags)) {
+    if (!squareSizeArgument(args, "OldFilmScratches", 256, size, where, diags)) {
         return std::nullopt;
     }
     image::Image img = image::Image::allocate(size, size, 4, image::PixelType::U8, image::Encoding::Linear);
