@@ -9,15 +9,19 @@ vec4 ppfx_fetch(sampler2D s, ivec2 p, ivec2 size, bool repeat) {
     return texelFetch(s, q, 0);
 }
 
-vec4 ppfx_bilinear(sampler2D s, vec2 uv, bool repeat) {
+// Bilinear at a position in texels of s (texel i spans [i, i + 1), so its centre is i + 0.5).
+vec4 ppfx_bilinearTexels(sampler2D s, vec2 pos, bool repeat) {
     ivec2 size = textureSize(s, 0);
-    vec2 t = uv * vec2(size) - 0.5;
+    vec2 t = pos - 0.5;
     vec2 f = fract(t);
     ivec2 i = ivec2(floor(t));
     vec4 a = mix(ppfx_fetch(s, i, size, repeat), ppfx_fetch(s, i + ivec2(1, 0), size, repeat), f.x);
     vec4 b = mix(ppfx_fetch(s, i + ivec2(0, 1), size, repeat), ppfx_fetch(s, i + ivec2(1, 1), size, repeat), f.x);
     return mix(a, b, f.y);
 }
+
+// Bilinear at normalized coordinates.
+vec4 ppfx_bilinear(sampler2D s, vec2 uv, bool repeat) { return ppfx_bilinearTexels(s, uv * vec2(textureSize(s, 0)), repeat); }
 
 vec4 ppfx_bilinearClamp(sampler2D s, vec2 uv) { return ppfx_bilinear(s, uv, false); }
 vec4 ppfx_bilinearRepeat(sampler2D s, vec2 uv) { return ppfx_bilinear(s, uv, true); }

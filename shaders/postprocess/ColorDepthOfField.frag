@@ -20,15 +20,15 @@ void main() {
     vec2 target = max(TargetDimension, vec2(1.0));
     vec2 sceneScale = vec2(textureSize(SceneColor, 0)) / target;   // texels per target pixel
     vec2 sourceScale = vec2(textureSize(SourceColor, 0)) / target;
-    vec4 centre = blur_bilinearTexels(SceneColor, gl_FragCoord.xy * sceneScale);
+    vec4 centre = ppfx_bilinearTexels(SceneColor, gl_FragCoord.xy * sceneScale, false);
     float factor = clamp(centre.a, 0.0, 1.0);
     float radius = abs(factor * 10.0 - 5.0);
     vec3 sum = vec3(0.0);
     float weights = 0.0;
     for (int i = 0; i < TAPS; ++i) {
         vec2 offset = PoissonTap[i] * radius; // target pixels
-        vec4 lo = blur_bilinearTexels(SourceColor, (gl_FragCoord.xy + 0.4 * offset) * sourceScale);
-        vec4 hi = blur_bilinearTexels(SceneColor, (gl_FragCoord.xy + offset) * sceneScale);
+        vec4 lo = ppfx_bilinearTexels(SourceColor, (gl_FragCoord.xy + 0.4 * offset) * sourceScale, false);
+        vec4 hi = ppfx_bilinearTexels(SceneColor, (gl_FragCoord.xy + offset) * sceneScale, false);
         vec4 tap = mix(hi, lo, abs(2.0 * clamp(hi.a, 0.0, 1.0) - 1.0));
         float ta = clamp(tap.a, 0.0, 1.0);
         float w = (ta >= factor ? 1.0 : abs(2.0 * ta - 1.0)) * (1.0 / float(TAPS)); // a mean: no overflow
