@@ -82,3 +82,32 @@ TEST(ReferenceSweepGLTest, OldFilmAcrossTime) {
 
 } // namespace
 } // namespace ppfx::test
+
+namespace ppfx::test {
+namespace {
+
+TEST(ReferenceSweepGLTest, InverseAcrossEffectWeight) {
+    for (const char* w : {"0", "0.25", "1", "1.5", "-0.5"}) {
+        for (const char* f : {"R8G8B8", "R32G32B32A32F"}) {
+            ReferenceCase rc;
+            rc.material = "ColorInverse";
+            rc.format = f;
+            rc.overrides = {std::string("<Float Name=\"EffectWeight\">") + w + "</Float>"};
+            EXPECT_EQ(checkAgainstReference(rc).failures, 0) << "EffectWeight " << w << " " << f;
+        }
+    }
+}
+
+TEST(ReferenceSweepGLTest, MonochromeAcrossLuminanceWeights) {
+    for (const char* l : {"0.2125 0.7154 0.0721", "1 0 0", "0.333 0.333 0.333", "-1 2 0.5"}) {
+        ReferenceCase rc;
+        rc.material = "ColorMonochrome";
+        rc.format = "R16G16B16A16F";
+        rc.overrides = {std::string("<Float3 Name=\"LuminanceConvert\">") + l + "</Float3>",
+                        "<Float Name=\"EffectWeight\">0.8</Float>"};
+        EXPECT_EQ(checkAgainstReference(rc).failures, 0) << "L " << l;
+    }
+}
+
+} // namespace
+} // namespace ppfx::test
