@@ -250,7 +250,7 @@ Command addExplainCommand(CLI::App& root, CommonOptions& common) {
         root.add_subcommand("explain", "show how a chain resolves: passes, shaders, targets, parameters");
     cmd->add_option("chains", o->chains, "chain files, one after another")->required();
     cmd->add_option("--size", o->size, "input size WIDTHxHEIGHT (default 1920x1080)");
-    cmd->add_option("--set", o->sets, "override a parameter: MATERIAL.PARAM=VALUE or PASSINDEX.PARAM=VALUE");
+    cmd->add_option("--set", o->sets, "override a parameter: MATERIAL.PARAM=VALUE, PASSINDEX.PARAM=VALUE or CLASS.ATTRIBUTE=VALUE");
     cmd->add_option("--time", o->time, "clock time in seconds (for animated parameters)");
     cmd->add_option("--input-space", o->inputSpace,
                     "encoding of the input: srgb (8-bit files) or linear (EXR/HDR)")
