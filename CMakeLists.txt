@@ -22,6 +22,7 @@ endif()
 
 add_subdirectory(pp)
 add_subdirectory(effects)
+add_subdirectory(deferred)
 
 if(PPFX_BUILD_TESTS)
   enable_testing()
