@@ -184,6 +184,18 @@ int runExplain(const ExplainOptions& o, const CommonOptions& common) {
         steps.push_back(js);
     }
     j["steps"] = steps;
+    nlohmann::json classes = nlohmann::json::array();
+    for (const runtime::LoadedController& c : lc.controllers) {
+        nlohmann::json attrs = nlohmann::json::object();
+        for (const auto& [k, v] : c.attributes.all()) {
+            attrs[k] = v.values;
+        }
+        classes.push_back({{"class", c.className},
+                           {"first_pass", c.firstPass},
+                           {"pass_count", c.passCount},
+                           {"attributes", attrs}});
+    }
+    j["classes"] = classes;
     j["targets"] = {{"count", thePlan.slots.size()}, {"bytes", thePlan.targetBytes()}};
     if (o.json) {
         std::cout << j.dump(2) << "\n";
@@ -235,6 +247,15 @@ int runExplain(const ExplainOptions& o, const CommonOptions& common) {
             }
         }
     }
+    for (const nlohmann::json& c : classes) {
+        const int first = c["first_pass"].get<int>();
+        std::cout << "\nclass " << c["class"].get<std::string>() << " on passes " << first << "-"
+                  << first + c["pass_count"].get<int>() - 1 << ":";
+        for (const auto& [k, v] : c["attributes"].items()) {
+            std::cout << " " << k << " = " << numbers(v.get<std::vector<double>>()) << ";";
+        }
+        std::cout << "\n";
+    }
     std::cout << "\n"
               << thePlan.slots.size() << " render target(s), "
               << static_cast<double>(thePlan.targetBytes()) / (1024.0 * 1024.0) << " MiB\n";
@@ -250,7 +271,9 @@ Command addExplainCommand(CLI::App& root, CommonOptions& common) {
         root.add_subcommand("explain", "show how a chain resolves: passes, shaders, targets, parameters");
     cmd->add_option("chains", o->chains, "chain files, one after another")->required();
     cmd->add_option("--size", o->size, "input size WIDTHxHEIGHT (default 1920x1080)");
-    cmd->add_option("--set", o->sets, "override a parameter: MATERIAL.PARAM=VALUE, PASSINDEX.PARAM=VALUE or CLASS.ATTRIBUTE=VALUE");
+    cmd->add_option(
+        "--set", o->sets,
+        "override a parameter: MATERIAL.PARAM=VALUE, PASSINDEX.PARAM=VALUE or CLASS.ATTRIBUTE=VALUE");
     cmd->add_option("--time", o->time, "clock time in seconds (for animated parameters)");
     cmd->add_option("--input-space", o->inputSpace,
                     "encoding of the input: srgb (8-bit files) or linear (EXR/HDR)")

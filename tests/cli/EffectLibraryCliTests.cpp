@@ -58,3 +58,29 @@ TEST(EffectLibraryTest, HasTheThirtyNineEffectsAndTheSeedsExample) {
 
 } // namespace
 } // namespace ppfx::test
+
+#include <nlohmann/json.hpp>
+
+namespace ppfx::test {
+namespace {
+
+// explain shows a chain's special class with its attributes, and what a --set on an attribute does to the
+// plan.
+TEST(EffectLibraryTest, ExplainShowsTheClassAndItsAttributePushes) {
+    const std::vector<std::string> args = {
+        "explain", effect("Bloom.pp").string(),    "--size", "64x48", "--json",
+        "--set",   "PostProcessBloom.Strength=4,2"};
+    const ProcessResult r = runPpfx(args);
+    ASSERT_EQ(r.exitCode, 0) << describe(args, r);
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["classes"].size(), 1u);
+    EXPECT_EQ(j["classes"][0]["class"], "PostProcessBloom");
+    EXPECT_EQ(j["classes"][0]["attributes"]["Strength"], nlohmann::json::array({4.0, 2.0}));
+    EXPECT_EQ(j["steps"][0]["target"]["width"], 16);  // 64 / 4
+    EXPECT_EQ(j["steps"][0]["target"]["height"], 24); // 48 / 2
+    EXPECT_EQ(j["output"]["width"], 64);
+    EXPECT_EQ(j["output"]["height"], 48);
+}
+
+} // namespace
+} // namespace ppfx::test
