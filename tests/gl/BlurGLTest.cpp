@@ -24,12 +24,7 @@ const std::vector<std::string>& familyMaterials() {
     return m;
 }
 
-struct Case {
-    std::string material;
-    std::string format;
-};
-
-class BlurReferenceGLTest : public ::testing::TestWithParam<Case> {};
+class BlurReferenceGLTest : public ::testing::TestWithParam<MaterialFormat> {};
 
 TEST_P(BlurReferenceGLTest, MatchesFloat64Reference) {
     ReferenceCase rc;
@@ -38,20 +33,8 @@ TEST_P(BlurReferenceGLTest, MatchesFloat64Reference) {
     EXPECT_EQ(checkAgainstReference(rc).failures, 0);
 }
 
-std::vector<Case> allCases() {
-    std::vector<Case> out;
-    for (const std::string& f : allFormats()) {
-        for (const std::string& m : familyMaterials()) {
-            out.push_back({m, f});
-        }
-    }
-    return out;
-}
-
-INSTANTIATE_TEST_SUITE_P(Materials, BlurReferenceGLTest, ::testing::ValuesIn(allCases()),
-                         [](const ::testing::TestParamInfo<Case>& i) {
-                             return i.param.material + "_" + i.param.format;
-                         });
+INSTANTIATE_TEST_SUITE_P(Materials, BlurReferenceGLTest,
+                         ::testing::ValuesIn(materialFormatCases(familyMaterials())), materialFormatName);
 
 std::string floatParam(const std::string& name, const std::string& value) {
     return "<Float Name=\"" + name + "\">" + value + "</Float>";
@@ -237,17 +220,6 @@ TEST(BlurSweepGLTest, DepthOfFieldAcrossWeightAndTaps) {
 }
 
 // ---- numerical guards ----
-
-bool allFinite(const reference::RefImage& img) {
-    for (const reference::Rgba& p : img.pixels) {
-        for (double v : p) {
-            if (!std::isfinite(v)) {
-                return false;
-            }
-        }
-    }
-    return true;
-}
 
 std::string chainWithOverrides(const std::string& dir, const std::string& name, const std::string& format,
                                const std::vector<std::pair<std::string, std::vector<std::string>>>& passes) {

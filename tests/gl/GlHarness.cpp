@@ -81,6 +81,17 @@ std::optional<ChainRun> runLoadedChain(runtime::LoadedChain loaded, const image:
     return run;
 }
 
+bool allFinite(const reference::RefImage& img) {
+    for (const reference::Rgba& p : img.pixels) {
+        for (double v : p) {
+            if (!std::isfinite(v)) {
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
 image::Image makePattern(int w, int h, int channels, image::PixelType type, double lo, double hi,
                          unsigned seed) {
     image::Image img = image::Image::allocate(

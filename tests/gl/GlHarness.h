@@ -39,6 +39,9 @@ std::optional<ChainRun> runChain(const std::vector<std::string>& chainFiles, con
 std::optional<ChainRun> runLoadedChain(runtime::LoadedChain chain, const image::Image& input,
                                        const runtime::FrameTime& time = {}, int channels = 4);
 
+// True when no channel of any pixel is NaN or Inf.
+bool allFinite(const reference::RefImage& img);
+
 // Deterministic test pictures: smooth ramps, hard edges and hashed noise; values in [lo, hi].
 image::Image makePattern(int w, int h, int channels, image::PixelType type, double lo = 0.0, double hi = 1.0,
                          unsigned seed = 1);

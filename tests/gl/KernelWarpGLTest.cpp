@@ -34,15 +34,6 @@ bool downFilter16Available() {
 // ------------------------------------------------------------------------------------------------------------
 // Every material in every format.
 
-struct Case {
-    std::string material;
-    std::string format;
-};
-
-void PrintTo(const Case& c, std::ostream* os) {
-    *os << c.material << " " << c.format;
-}
-
 // The defaults where they make a difference on a small test picture: the warp point of Pull and RadialBlur
 // (300, 300) lies outside 37x23, so the cases put it inside; Waves needs a Timer; ASCII magnifies 16 times.
 ReferenceCase makeCase(const std::string& material, const std::string& format) {
@@ -69,26 +60,14 @@ const std::vector<std::string>& materials() {
     return m;
 }
 
-class KernelWarpGLTest : public ::testing::TestWithParam<Case> {};
+class KernelWarpGLTest : public ::testing::TestWithParam<MaterialFormat> {};
 
 TEST_P(KernelWarpGLTest, MatchesFloat64Reference) {
     EXPECT_EQ(checkAgainstReference(makeCase(GetParam().material, GetParam().format)).failures, 0);
 }
 
-std::vector<Case> allCases() {
-    std::vector<Case> out;
-    for (const std::string& f : allFormats()) {
-        for (const std::string& m : materials()) {
-            out.push_back({m, f});
-        }
-    }
-    return out;
-}
-
-INSTANTIATE_TEST_SUITE_P(Materials, KernelWarpGLTest, ::testing::ValuesIn(allCases()),
-                         [](const ::testing::TestParamInfo<Case>& i) {
-                             return i.param.material + "_" + i.param.format;
-                         });
+INSTANTIATE_TEST_SUITE_P(Materials, KernelWarpGLTest, ::testing::ValuesIn(materialFormatCases(materials())),
+                         materialFormatName);
 
 // ------------------------------------------------------------------------------------------------------------
 // Sweeps: the references hold away from the defaults, extremes included. Each runs in an 8-bit and a float
@@ -235,17 +214,6 @@ image::Image uniformImage(int w, int h, float v, image::PixelType type = image::
         }
     }
     return img;
-}
-
-bool allFinite(const reference::RefImage& img) {
-    for (const reference::Rgba& p : img.pixels) {
-        for (double v : p) {
-            if (!std::isfinite(v)) {
-                return false;
-            }
-        }
-    }
-    return true;
 }
 
 // The original mixed pixel positions with a normalized WarpPoint, so it zoomed about the lower-left corner.

@@ -62,6 +62,24 @@ const std::vector<std::string>& allFormats() {
     return f;
 }
 
+void PrintTo(const MaterialFormat& c, std::ostream* os) {
+    *os << c.material << " " << c.format;
+}
+
+std::vector<MaterialFormat> materialFormatCases(const std::vector<std::string>& materials) {
+    std::vector<MaterialFormat> out;
+    for (const std::string& f : allFormats()) {
+        for (const std::string& m : materials) {
+            out.push_back({m, f});
+        }
+    }
+    return out;
+}
+
+std::string materialFormatName(const ::testing::TestParamInfo<MaterialFormat>& info) {
+    return info.param.material + "_" + info.param.format;
+}
+
 ReferenceResult checkAgainstReference(const ReferenceCase& c) {
     ReferenceResult result;
     const bool floatFormat = c.format.find('F') != std::string::npos;

@@ -7,6 +7,8 @@
 #include "runtime/ChainLoader.h"
 #include "runtime/Registries.h"
 
+#include <gtest/gtest.h>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -53,5 +55,16 @@ ReferenceResult checkPass(const runtime::LoadedPass& pass, const std::string& fo
 
 // The four chain formats.
 const std::vector<std::string>& allFormats();
+
+// A material in one format: the parameter of the families' "every material in every format" tests.
+struct MaterialFormat {
+    std::string material;
+    std::string format;
+};
+void PrintTo(const MaterialFormat& c, std::ostream* os);
+// Every material of the list in every format, formats outermost.
+std::vector<MaterialFormat> materialFormatCases(const std::vector<std::string>& materials);
+// A test-name suffix: "ColorSepia_R8G8B8".
+std::string materialFormatName(const ::testing::TestParamInfo<MaterialFormat>& info);
 
 } // namespace ppfx::test
