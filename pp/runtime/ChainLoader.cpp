@@ -245,21 +245,8 @@ std::optional<LoadedChain> loadChains(const std::vector<std::string>& chainFiles
                 std::string problem;
                 lc.attributes.set(a.name, v, problem);
             }
+            // The parser has checked every attribute against the class (PPC020, through ClassNames).
             for (const format::ParameterDef& a : cd.attributes) {
-                const AttributeDef* def = findAttribute(*lc.info, a.name);
-                if (def == nullptr) {
-                    diags.error("PPC020", a.location,
-                                "class " + cd.className + " has no attribute '" + a.name + "' (it has " +
-                                    attributeList(*lc.info) + ")");
-                    continue;
-                }
-                if (def->type != a.type) {
-                    diags.error("PPC020", a.location,
-                                "attribute '" + a.name + "' of " + cd.className + " is a " +
-                                    format::paramTypeName(def->type) + ", not a " +
-                                    format::paramTypeName(a.type));
-                    continue;
-                }
                 std::string problem;
                 lc.attributes.set(a.name, ParamValue{a.type, a.values, a.texture, a.location}, problem);
             }
