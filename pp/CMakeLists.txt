@@ -19,4 +19,4 @@ target_compile_definitions(ppfx_core PRIVATE PPFX_SOURCE_DATA_DIR="${PROJECT_SOU
 
 file(GLOB PPFX_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(ppfx ${PPFX_CLI_SOURCES})
-target_link_libraries(ppfx PRIVATE ppfx_core ppfx_effects CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(ppfx PRIVATE ppfx_core ppfx_effects ppfx_deferred CLI11::CLI11 nlohmann_json::nlohmann_json)

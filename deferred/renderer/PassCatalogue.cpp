@@ -74,7 +74,7 @@ std::vector<PassType> build() {
          {},
          {"NoAlbedo", "NoSpecular", "NoSpecularColor", "NoSpecularExponent", "NoProjectivePointLights",
           "NoProjectiveSpotLights", "NoDiscard", "NoGammaCorrection", "AmbientOcclusion"},
-         {}},
+         {{"Attenuation", {"InverseSquare", "Linear"}}}},
         {"GodRays",
          "volumetric light scattering from the emissive parts",
          true,
@@ -128,7 +128,7 @@ std::vector<PassType> build() {
           {"Gamma", ParamType::Float, {2.2}, "> 0"}},
          {"NoToneMapping", "NoAutomaticAverageLuminance", "NoLightAdaptation", "NoBloom",
           "NoGammaCorrection"},
-         {}},
+         {{"ColourScaling", {"LuminanceRatio", "Original"}}}},
         {"GBufferDebug", "shows one GBuffer channel instead of the image", false, {}, {}, {{"View", views}}},
     };
 }

@@ -29,5 +29,6 @@ struct Command {
 Command addCheckCommand(CLI::App& root, CommonOptions& common);
 Command addApplyCommand(CLI::App& root, CommonOptions& common);
 Command addExplainCommand(CLI::App& root, CommonOptions& common);
+Command addRenderCommand(CLI::App& root, CommonOptions& common);
 
 } // namespace ppfx::cli

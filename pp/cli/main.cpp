@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
         ppfx::cli::addCheckCommand(app, common),
         ppfx::cli::addApplyCommand(app, common),
         ppfx::cli::addExplainCommand(app, common),
+        ppfx::cli::addRenderCommand(app, common),
     };
     try {
         app.parse(argc, argv);

@@ -1,0 +1,56 @@
+#include "gpu/TextureReadback.h"
+
+#include "image/Colour.h"
+
+#include <cstring>
+#include <vector>
+
+namespace ppfx::deferred {
+
+image::Image readTextureRgba(GLuint texture, int width, int height) {
+    image::Image img =
+        image::Image::allocate(width, height, 4, image::PixelType::F32, image::Encoding::Linear);
+    std::vector<float> rows(static_cast<std::size_t>(width) * height * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(rows.size() * sizeof(float)),
+                      rows.data());
+    const std::size_t row = static_cast<std::size_t>(width) * 4 * sizeof(float);
+    for (int y = 0; y < height; ++y) {
+        std::memcpy(img.pixels.data() + static_cast<std::size_t>(height - 1 - y) * row,
+                    reinterpret_cast<const std::byte*>(rows.data()) + static_cast<std::size_t>(y) * row, row);
+    }
+    return img;
+}
+
+image::Image selectChannels(const image::Image& rgba, int first, int channels) {
+    image::Image out = image::Image::allocate(rgba.width, rgba.height, channels, rgba.type, rgba.encoding);
+    for (int y = 0; y < rgba.height; ++y) {
+        for (int x = 0; x < rgba.width; ++x) {
+            for (int c = 0; c < channels; ++c) {
+                out.store(x, y, c, rgba.sample(x, y, first + c));
+            }
+        }
+    }
+    return out;
+}
+
+image::Image convertForFile(const image::Image& f32, image::PixelType type, bool toSrgb) {
+    const image::Encoding enc = toSrgb ? image::Encoding::Srgb : f32.encoding;
+    image::Image out = image::Image::allocate(f32.width, f32.height, f32.channels, type, enc);
+    const bool alpha = f32.channels == 2 || f32.channels == 4;
+    for (int y = 0; y < f32.height; ++y) {
+        for (int x = 0; x < f32.width; ++x) {
+            for (int c = 0; c < f32.channels; ++c) {
+                float v = f32.sample(x, y, c);
+                const bool colour = !(alpha && c == f32.channels - 1);
+                if (toSrgb && colour) {
+                    v = image::linearToSrgb(v);
+                }
+                out.store(x, y, c, v);
+            }
+        }
+    }
+    return out;
+}
+
+} // namespace ppfx::deferred

@@ -1,0 +1,76 @@
+// EndHDR on the GPU (reference §4.16): the log-average luminance by reduction, Pattanaik light adaptation
+// over frames, the HDR bloom and Reinhard tone mapping with gamma, from an HDR texture into an LDR target.
+// One object per image size; it keeps the adapted luminance between frames. Used by the deferred renderer's
+// EndHDR pass; its settings come from the pass's parameters and flags.
+#pragma once
+
+#include "gpu/RenderTarget.h"
+#include "gpu/ShaderCache.h"
+#include "hdr/LuminanceReduction.h"
+#include "renderer/RendererFile.h"
+
+#include <optional>
+#include <vector>
+
+namespace ppfx::deferred {
+
+struct EndHdrSettings {
+    glm::vec3 luminanceWeights{0.2125f, 0.7154f, 0.0721f};
+    double key = 0.72;
+    double whiteLevel = 100.0;
+    double averageLuminance = 0.02; // used when automatic is false
+    double tau = 0.5;               // adaptation rate, 1/s
+    double bloomThreshold = 0.5;
+    double bloomFactor = 1.0;
+    int bloomBlurPasses = 4;
+    double bloomDownscale = 8.0;
+    double gamma = 2.2;
+    bool toneMapping = true;
+    bool automaticAverage = true;
+    bool lightAdaptation = true;
+    bool bloom = true;
+    bool gammaCorrection = true;
+    bool originalColourScaling = false;
+
+    static EndHdrSettings fromPass(const RendererPassDef& def);
+};
+
+// What one frame measured, for reports and tests.
+struct EndHdrFrame {
+    LogAverageLuminance measured; // this frame's image (empty counts when not automatic)
+    double adapted = 0.0;         // the luminance the tone map used
+};
+
+class EndHdrStage {
+public:
+    bool create(int width, int height, const EndHdrSettings& settings, ShaderCache& shaders,
+                Diagnostics& diags);
+    // Reads `image` (width x height), writes the LDR result into `output`'s framebuffer. dt in seconds since
+    // the previous frame; the first frame adapts to its own luminance.
+    EndHdrFrame render(GLuint image, const RenderTarget& output, double dt, GLuint emptyVao);
+    void resetAdaptation() { adapted_.reset(); }
+
+    [[nodiscard]] std::size_t bytes() const;
+    [[nodiscard]] const EndHdrSettings& settings() const { return settings_; }
+
+    // Bloom target size for an image size (floor(size / downscale), at least 1x1), without GL.
+    static std::pair<int, int> bloomSize(int width, int height, double downscale);
+    // The normalised sigma-2 weights of the 13-tap blur.
+    static std::vector<float> blurWeights();
+    // What the plan reports: variants by name.
+    static Defines finalDefines(const EndHdrSettings& s);
+    static bool bloomRuns(const EndHdrSettings& s) { return s.bloom && s.bloomFactor != 0.0; }
+
+private:
+    int width_ = 0;
+    int height_ = 0;
+    EndHdrSettings settings_;
+    LuminanceReduction reduction_;
+    const gpu::Program* bloomDown_ = nullptr;
+    const gpu::Program* blur_ = nullptr;
+    const gpu::Program* final_ = nullptr;
+    RenderTarget bloom_[2];
+    std::optional<double> adapted_;
+};
+
+} // namespace ppfx::deferred

@@ -1,0 +1,67 @@
+// The instantiate and run stages of the deferred core: a planned scene on a current GL context. create()
+// uploads the scene, allocates the targets of the plan and compiles every variant it names (so shader errors
+// come before any frame); renderFrame() runs the passes in the file's order. The image after the last pass
+// stays in a texture for the .pp chains, the output file or the viewer.
+#pragma once
+
+#include "passes/PassRegistry.h"
+#include "renderer/Planner.h"
+
+#include <memory>
+#include <optional>
+
+namespace ppfx::deferred {
+
+struct PassTiming {
+    std::string type;
+    double milliseconds = 0.0; // GPU time (timer query), or -1 when the driver has no timer queries
+};
+
+class SceneRenderer {
+public:
+    // captureHdr: keep a copy of the image as it enters EndHDR (for --hdr); without an EndHDR pass the final
+    // image is the HDR one.
+    static std::unique_ptr<SceneRenderer> create(const Scene& scene, const RendererDef& renderer,
+                                                 const RenderRequest& request,
+                                                 const format::SearchPaths& paths, const PassRegistry& passes,
+                                                 bool captureHdr, Diagnostics& diags);
+    ~SceneRenderer();
+    SceneRenderer(const SceneRenderer&) = delete;
+    SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+    void renderFrame(const CameraState& camera, const runtime::FrameTime& time);
+
+    [[nodiscard]] const RenderPlan& plan() const { return plan_; }
+    [[nodiscard]] const RenderTarget& image() const;    // the result of the last frame
+    [[nodiscard]] const RenderTarget* hdrImage() const; // the capture, when asked for
+    [[nodiscard]] const FrameTargets& targets() const { return *targets_; }
+    [[nodiscard]] const std::vector<PassTiming>& timings() const { return timings_; }
+    [[nodiscard]] std::vector<std::pair<std::string, std::string>> summaries() const;
+    [[nodiscard]] const ShaderCache& shaders() const { return shaders_; }
+    // Whether the image after the last pass is display-encoded (EndHDR ran with gamma correction).
+    [[nodiscard]] bool displayEncoded() const { return displayEncoded_; }
+
+private:
+    SceneRenderer(const Scene& scene, RenderPlan plan, const format::SearchPaths& paths,
+                  bool gammaCorrection);
+
+    const Scene& scene_;
+    RenderPlan plan_;
+    ShaderCache shaders_;
+    SceneGpu gpu_;
+    std::unique_ptr<FrameTargets> targets_;
+    std::vector<std::pair<std::string, std::unique_ptr<DeferredPass>>> passes_;
+    gpu::VertexArrayHandle emptyVao_;
+    std::vector<gpu::QueryHandle> queries_;
+    std::vector<PassTiming> timings_;
+    std::optional<RenderTarget> hdrCapture_;
+    bool captureHdr_ = false;
+    bool displayEncoded_ = false;
+    bool firstFrame_ = true;
+};
+
+// The camera a render uses: the scene's camera `index` (-1: the first, or the default framing when the
+// scene has none). Reports PPD030 for an index out of range.
+std::optional<SceneCamera> chooseCamera(const Scene& scene, int index, float aspect, Diagnostics& diags);
+
+} // namespace ppfx::deferred

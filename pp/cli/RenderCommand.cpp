@@ -1,0 +1,335 @@
+// ppfx render SCENE.gltf -o OUT: a glTF scene through the deferred passes of a scene-renderer file, then
+// optionally through .pp chains, into an image file; optionally the HDR image and GBuffer views too.
+#include "cli/Support.h"
+#include "gpu/TextureReadback.h"
+#include "image/ImageFile.h"
+#include "math/NormalEncoding.h"
+#include "renderer/PlanReport.h"
+#include "renderer/SceneRenderer.h"
+#include "runtime/ChainInstance.h"
+#include "scene/SceneLoader.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+namespace ppfx::cli {
+
+namespace {
+
+struct RenderOptions {
+    std::string scene;
+    std::string sr;
+    std::vector<std::string> chains;
+    std::string output;
+    std::string hdr;
+    std::vector<std::string> aovs;
+    std::string size;
+    int camera = -1;
+    int frames = 1;
+    double fps = 25.0;
+    std::vector<std::string> sets;
+    std::uint64_t seed = 0;
+    bool explain = false;
+    bool planOnly = false;
+    bool json = false;
+    bool quiet = false;
+};
+
+struct Aov {
+    const deferred::GBufferView* view;
+    std::string path;
+};
+
+bool parseSize(const std::string& s, int& w, int& h) {
+    char x = 0;
+    char rest = 0;
+    return std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &rest) == 3 && (x == 'x' || x == 'X') && w > 0 &&
+           h > 0;
+}
+
+// The frame's file name: OUT itself, or OUT with a printf-style %d (e.g. frame-%04d.png) for every frame.
+std::string framePath(const std::string& pattern, int frame, bool& perFrame) {
+    perFrame = pattern.find('%') != std::string::npos;
+    if (!perFrame) {
+        return pattern;
+    }
+    std::vector<char> buf(pattern.size() + 32);
+    std::snprintf(buf.data(), buf.size(), pattern.c_str(), frame);
+    return buf.data();
+}
+
+bool checkOutput(const std::string& path, const std::string& scene, const char* what, Diagnostics& diags) {
+    const SourceLocation loc{path, 0, 0};
+    if (!image::isSupportedExtension(path)) {
+        diags.error("PPI005", loc,
+                    std::string("unsupported ") + what + " file type (use .png, .jpg, .exr, .hdr, .tif)");
+        return false;
+    }
+    if (image::sameFile(scene, path)) {
+        diags.error("PPR003", loc, "the output would overwrite the scene file '" + scene + "'");
+        return false;
+    }
+    return true;
+}
+
+// Reads a GBuffer view as the user sees it: raw values for float files, the GBufferDebug mapping for 8/16-bit
+// ones (normals n * 0.5 + 0.5, depth / far, exponent / 2048).
+image::Image aovImage(const deferred::SceneRenderer& r, const deferred::GBufferView& v, float zFar,
+                      image::PixelType type) {
+    const deferred::FrameTargets& t = r.targets();
+    image::Image rgba = deferred::readTextureRgba(t.rt(v.target), t.width(), t.height());
+    const bool display = type == image::PixelType::U8 || type == image::PixelType::U16;
+    if (v.name == "Normals") {
+        for (int y = 0; y < rgba.height; ++y) {
+            for (int x = 0; x < rgba.width; ++x) {
+                const bool background = !(rgba.sample(x, y, 2) > 0.0f);
+                const glm::vec3 n =
+                    background
+                        ? glm::vec3(0.0f)
+                        : deferred::decodeNormalF(glm::vec2(rgba.sample(x, y, 0), rgba.sample(x, y, 1)));
+                for (int c = 0; c < 3; ++c) {
+                    rgba.store(x, y, c, display && !background ? n[c] * 0.5f + 0.5f : n[c]);
+                }
+            }
+        }
+        return deferred::selectChannels(rgba, 0, 3);
+    }
+    image::Image sel = deferred::selectChannels(rgba, v.firstComponent, v.componentCount);
+    if (display && (v.name == "Depth" || v.name == "SpecularExponent")) {
+        const float scale = v.name == "Depth" ? 1.0f / std::max(zFar, 1e-30f) : 1.0f / 2048.0f;
+        for (int y = 0; y < sel.height; ++y) {
+            for (int x = 0; x < sel.width; ++x) {
+                sel.store(x, y, 0, sel.sample(x, y, 0) * scale);
+            }
+        }
+    }
+    return sel;
+}
+
+int runRender(const RenderOptions& o, const CommonOptions& common) {
+    Diagnostics diags;
+    auto fail = [&](int code) {
+        printDiagnostics(diags);
+        return code;
+    };
+    int width = 1280;
+    int height = 720;
+    if (!o.size.empty() && !parseSize(o.size, width, height)) {
+        diags.error("PPR008", SourceLocation{"--size", 0, 0},
+                    "'" + o.size + "' is not WIDTHxHEIGHT with positive numbers");
+        return fail(kExitErrors);
+    }
+    if (!o.planOnly) {
+        if (o.output.empty()) {
+            diags.error("PPR008", SourceLocation{"-o", 0, 0},
+                        "an output file is required (-o OUT), unless --plan-only");
+            return fail(kExitUsage);
+        }
+        checkOutput(o.output, o.scene, "output", diags);
+        if (!o.hdr.empty()) {
+            checkOutput(o.hdr, o.scene, "--hdr", diags);
+            if (!image::fileSupportsType(o.hdr, image::PixelType::F32)) {
+                diags.error("PPI005", SourceLocation{o.hdr, 0, 0},
+                            "--hdr needs a float file type (.exr, .hdr or .tif)");
+            }
+        }
+    }
+    std::vector<Aov> aovs;
+    deferred::RenderRequest request;
+    for (const std::string& a : o.aovs) {
+        const auto eq = a.find('=');
+        const deferred::GBufferView* v =
+            eq == std::string::npos ? nullptr : deferred::findGBufferView(a.substr(0, eq));
+        if (v == nullptr) {
+            std::string names;
+            for (const deferred::GBufferView& gv : deferred::gbufferViews()) {
+                names += (names.empty() ? "" : ", ") + gv.name;
+            }
+            diags.error("PPD031", SourceLocation{"--aov", 0, 0},
+                        "'" + a + "' is not NAME=FILE with NAME one of " + names);
+            continue;
+        }
+        aovs.push_back({v, a.substr(eq + 1)});
+        if (!o.planOnly) {
+            checkOutput(aovs.back().path, o.scene, "--aov", diags);
+        }
+        request.aovs.push_back(v->name);
+    }
+    std::vector<runtime::ParamOverride> overrides = parseOverrides(o.sets, diags);
+    if (diags.hasErrors()) {
+        return fail(kExitErrors);
+    }
+    const format::SearchPaths paths = searchPaths(common);
+    std::optional<deferred::RendererDef> renderer =
+        o.sr.empty() ? std::optional<deferred::RendererDef>(deferred::defaultRenderer())
+                     : deferred::parseRendererFile(o.sr, paths, diags);
+    if (!renderer) {
+        return fail(kExitErrors);
+    }
+    deferred::SceneLoadOptions lo;
+    lo.environmentPath = renderer->environmentMap;
+    std::optional<deferred::Scene> scene = deferred::loadScene(o.scene, diags, lo);
+    if (!scene) {
+        return fail(kExitErrors);
+    }
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    std::optional<deferred::SceneCamera> camera = deferred::chooseCamera(*scene, o.camera, aspect, diags);
+    if (!camera) {
+        return fail(kExitErrors);
+    }
+    request.width = width;
+    request.height = height;
+    const deferred::PassRegistry passes = deferred::builtinPasses();
+    if (o.planOnly) {
+        const deferred::RenderPlan plan = deferred::planRender(*scene, *renderer, request, passes);
+        std::cout << (o.json ? deferred::planReportJson(plan, nullptr)
+                             : deferred::planReportText(plan, nullptr));
+        printDiagnostics(diags);
+        return kExitOk;
+    }
+    const runtime::Registries registries = builtinRegistries();
+    std::optional<runtime::LoadedChain> chain;
+    if (!o.chains.empty()) {
+        chain = runtime::loadChains(o.chains, paths, registries, overrides, diags);
+        if (!chain) {
+            return fail(kExitErrors);
+        }
+    } else if (!overrides.empty()) {
+        diags.error("PPR007", SourceLocation{"--set", 0, 0}, "--set needs a chain (--pp) to act on");
+        return fail(kExitErrors);
+    }
+    std::unique_ptr<gpu::EglContext> context = makeContext(common, diags);
+    if (!context) {
+        return fail(kExitNoGpu);
+    }
+    if (width > context->maxTextureSize() || height > context->maxTextureSize()) {
+        diags.error("PPR006", SourceLocation{"--size", 0, 0},
+                    "the image would be " + std::to_string(width) + "x" + std::to_string(height) +
+                        ", larger than the GPU's maximum texture size " +
+                        std::to_string(context->maxTextureSize()));
+        return fail(kExitErrors);
+    }
+    std::unique_ptr<deferred::SceneRenderer> sr =
+        deferred::SceneRenderer::create(*scene, *renderer, request, paths, passes, !o.hdr.empty(), diags);
+    if (!sr) {
+        return fail(kExitErrors);
+    }
+    const image::Encoding imageEncoding =
+        sr->displayEncoded() ? image::Encoding::Srgb : image::Encoding::Linear;
+    std::unique_ptr<runtime::ChainInstance> inst;
+    const image::PixelType outType = image::defaultOutputType(o.output, image::PixelType::F16);
+    const image::Encoding fileEnc = image::fileEncoding(outType);
+    if (chain) {
+        inst = runtime::ChainInstance::create(std::move(*chain), registries, paths, o.seed, diags);
+        plan::PlanOptions po;
+        po.outputType = outType;
+        po.outputSpace = fileEnc == image::Encoding::Srgb ? plan::Space::Srgb : plan::Space::Linear;
+        if (!inst || !inst->prepare(width, height, imageEncoding, po, diags)) {
+            return fail(kExitErrors);
+        }
+    }
+    const deferred::CameraState cam = deferred::CameraState::from(*camera, *scene, aspect);
+    bool perFrame = false;
+    framePath(o.output, 0, perFrame);
+    for (int f = 0; f < o.frames; ++f) {
+        runtime::FrameTime ft;
+        ft.frame = f;
+        ft.dt = 1.0 / o.fps;
+        ft.time = static_cast<double>(f) / o.fps;
+        ft.seed = o.seed;
+        sr->renderFrame(cam, ft);
+        if (!perFrame && f + 1 < o.frames) {
+            continue; // only the last frame is written; the earlier ones run the eye adaptation
+        }
+        std::optional<image::Image> result;
+        if (inst) {
+            result = inst->run(sr->image().texture.get(), ft, 3, outType, fileEnc, diags);
+        } else {
+            image::Image rgba = deferred::readTextureRgba(sr->image().texture.get(), width, height);
+            rgba.encoding = imageEncoding;
+            const bool toSrgb = fileEnc == image::Encoding::Srgb && imageEncoding == image::Encoding::Linear;
+            result = deferred::convertForFile(deferred::selectChannels(rgba, 0, 3), outType, toSrgb);
+            result->encoding = toSrgb ? image::Encoding::Srgb : imageEncoding;
+        }
+        if (!result) {
+            return fail(kExitErrors);
+        }
+        bool ignored = false;
+        const std::string path = framePath(o.output, f, ignored);
+        image::WriteOptions wo;
+        wo.type = outType;
+        if (!image::writeImageAtomic(*result, path, diags, wo)) {
+            return fail(kExitErrors);
+        }
+        if (!o.quiet) {
+            std::cerr << "ppfx: wrote " << path << " (" << width << "x" << height << ")\n";
+        }
+    }
+    if (const deferred::RenderTarget* hdr = sr->hdrImage()) {
+        image::Image rgba = deferred::readTextureRgba(hdr->texture.get(), width, height);
+        image::WriteOptions wo;
+        wo.type = image::PixelType::F32;
+        if (!image::writeImageAtomic(deferred::selectChannels(rgba, 0, 3), o.hdr, diags, wo)) {
+            return fail(kExitErrors);
+        }
+        if (!o.quiet) {
+            std::cerr << "ppfx: wrote " << o.hdr << " (HDR, before EndHDR)\n";
+        }
+    }
+    for (const Aov& a : aovs) {
+        const image::PixelType t = image::defaultOutputType(a.path, image::PixelType::F32);
+        image::Image img = aovImage(*sr, *a.view, cam.zFar, t);
+        image::WriteOptions wo;
+        wo.type = t;
+        // GBuffer values are data: written as numbers, without a transfer curve.
+        if (!image::writeImageAtomic(deferred::convertForFile(img, t, false), a.path, diags, wo)) {
+            return fail(kExitErrors);
+        }
+        if (!o.quiet) {
+            std::cerr << "ppfx: wrote " << a.path << " (" << a.view->name << ")\n";
+        }
+    }
+    if (o.explain) {
+        std::cout << (o.json ? deferred::planReportJson(sr->plan(), sr.get())
+                             : deferred::planReportText(sr->plan(), sr.get()));
+    }
+    printDiagnostics(diags); // warnings
+    return kExitOk;
+}
+
+} // namespace
+
+Command addRenderCommand(CLI::App& root, CommonOptions& common) {
+    auto o = std::make_shared<RenderOptions>();
+    CLI::App* cmd =
+        root.add_subcommand("render", "render a glTF scene through the deferred passes (and .pp chains)");
+    cmd->add_option("scene", o->scene, "glTF scene (.gltf or .glb)")->required();
+    cmd->add_option("--sr", o->sr, "scene-renderer file (default: the built-in deferred/Deferred.sr)");
+    cmd->add_option("--pp", o->chains,
+                    "post-process chain applied after the deferred passes (repeatable, in order)");
+    cmd->add_option("-o,--output", o->output,
+                    "output image; a printf pattern such as frame-%04d.png writes every frame");
+    cmd->add_option("--hdr", o->hdr, "also write the HDR image as it enters EndHDR (.exr, .hdr, .tif)");
+    cmd->add_option("--aov", o->aovs,
+                    "also write a GBuffer view: NAME=FILE (Albedo, AO, Normals, Depth, SpecularColor, "
+                    "SpecularExponent, SelfIllumination, Glow)");
+    cmd->add_option("--size", o->size, "image size WIDTHxHEIGHT (default 1280x720)");
+    cmd->add_option("--camera", o->camera, "the scene's camera number (default: the first, or a framing one)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--frames", o->frames, "frames to render (eye adaptation runs over them; default 1)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--fps", o->fps, "frames per second of the clock (default 25)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--set", o->sets, "override a chain parameter, as in ppfx apply");
+    cmd->add_option("--seed", o->seed, "seed of procedural textures (default 0)");
+    cmd->add_flag("--explain", o->explain,
+                  "print the plan after rendering: passes, variants, targets, GPU times");
+    cmd->add_flag("--plan-only", o->planOnly, "print the plan without rendering (no GPU needed)");
+    cmd->add_flag("--json", o->json, "print the plan as JSON");
+    cmd->add_flag("-q,--quiet", o->quiet, "print nothing on success");
+    addCommonOptions(*cmd, common);
+    return {cmd, [o, &common] { return runRender(*o, common); }};
+}
+
+} // namespace ppfx::cli
