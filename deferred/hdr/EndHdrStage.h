@@ -4,6 +4,7 @@
 // EndHDR pass; its settings come from the pass's parameters and flags.
 #pragma once
 
+#include "gpu/DownscaleBlur.h"
 #include "gpu/RenderTarget.h"
 #include "gpu/ShaderCache.h"
 #include "hdr/LuminanceReduction.h"
@@ -31,6 +32,9 @@ struct EndHdrSettings {
     bool bloom = true;
     bool gammaCorrection = true;
     bool originalColourScaling = false;
+    // Leave pixels without a surface out of the average (the renderer without an environment: empty space
+    // is not dark light). measure() then needs the GBuffer's RT1.
+    bool maskBackground = false;
 
     static EndHdrSettings fromPass(const RendererPassDef& def);
 };
@@ -38,6 +42,7 @@ struct EndHdrSettings {
 // What one frame measured, for reports and tests.
 struct EndHdrFrame {
     LogAverageLuminance measured; // this frame's image (empty counts when not automatic)
+    std::uint64_t background = 0; // pixels left out as empty background
     double adapted = 0.0;         // the luminance the tone map used
 };
 
@@ -47,7 +52,8 @@ public:
                 Diagnostics& diags);
     // Reads `image` (width x height), writes the LDR result into `output`'s framebuffer. dt in seconds since
     // the previous frame; the first frame adapts to its own luminance.
-    EndHdrFrame render(GLuint image, const RenderTarget& output, double dt, GLuint emptyVao);
+    // mask: the GBuffer's RT1 when settings.maskBackground.
+    EndHdrFrame render(GLuint image, const RenderTarget& output, double dt, GLuint emptyVao, GLuint mask = 0);
     void resetAdaptation() { adapted_.reset(); }
 
     [[nodiscard]] std::size_t bytes() const;
@@ -55,8 +61,6 @@ public:
 
     // Bloom target size for an image size (floor(size / downscale), at least 1x1), without GL.
     static std::pair<int, int> bloomSize(int width, int height, double downscale);
-    // The normalised sigma-2 weights of the 13-tap blur.
-    static std::vector<float> blurWeights();
     // What the plan reports: variants by name.
     static Defines finalDefines(const EndHdrSettings& s);
     static bool bloomRuns(const EndHdrSettings& s) { return s.bloom && s.bloomFactor != 0.0; }
@@ -66,10 +70,8 @@ private:
     int height_ = 0;
     EndHdrSettings settings_;
     LuminanceReduction reduction_;
-    const gpu::Program* bloomDown_ = nullptr;
-    const gpu::Program* blur_ = nullptr;
     const gpu::Program* final_ = nullptr;
-    RenderTarget bloom_[2];
+    DownscaleBlur bloom_;
     std::optional<double> adapted_;
 };
 

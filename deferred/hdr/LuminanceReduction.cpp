@@ -19,10 +19,12 @@ std::vector<std::pair<int, int>> LuminanceReduction::levelSizes(int width, int h
     return sizes;
 }
 
-bool LuminanceReduction::create(int width, int height, ShaderCache& shaders, Diagnostics& diags) {
+bool LuminanceReduction::create(int width, int height, bool backgroundMask, ShaderCache& shaders,
+                                Diagnostics& diags) {
     width_ = width;
     height_ = height;
-    log_ = shaders.get("deferred/screen.vert", "deferred/LuminanceLog.frag", {}, diags);
+    const Defines d = backgroundMask ? Defines{{"BACKGROUND_MASK", "1"}} : Defines{};
+    log_ = shaders.get("deferred/screen.vert", "deferred/LuminanceLog.frag", d, diags);
     reduce_ = shaders.get("deferred/screen.vert", "deferred/LuminanceReduce.frag", {}, diags);
     if (log_ == nullptr || reduce_ == nullptr) {
         return false;
@@ -42,8 +44,8 @@ std::size_t LuminanceReduction::bytes() const {
     return n;
 }
 
-LogAverageLuminance LuminanceReduction::measure(GLuint image, const glm::vec3& weights,
-                                                GLuint emptyVao) const {
+LogAverageLuminance LuminanceReduction::measure(GLuint image, const glm::vec3& weights, GLuint emptyVao,
+                                                GLuint mask, std::uint64_t* background) const {
     glDisable(GL_BLEND);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_STENCIL_TEST);
@@ -52,6 +54,9 @@ LogAverageLuminance LuminanceReduction::measure(GLuint image, const glm::vec3& w
     setUniform(*log_, "uLuminanceWeights", weights);
     setUniform(*log_, "uFloatMax", std::numeric_limits<float>::max());
     bindTexture(*log_, "uImage", 0, image);
+    if (mask != 0) {
+        bindTexture(*log_, "uMask", 1, mask);
+    }
     levels_.front().bindForDrawing();
     glDrawArrays(GL_TRIANGLES, 0, 3);
     glUseProgram(reduce_->get());
@@ -66,7 +71,11 @@ LogAverageLuminance LuminanceReduction::measure(GLuint image, const glm::vec3& w
     const std::uint64_t total = static_cast<std::uint64_t>(width_) * static_cast<std::uint64_t>(height_);
     r.counted = static_cast<std::uint64_t>(texel[1]);
     r.excludedNonFinite = static_cast<std::uint64_t>(texel[2]);
-    r.excludedNegative = total - std::min(total, r.counted + r.excludedNonFinite);
+    const auto empty = static_cast<std::uint64_t>(texel[3]);
+    if (background != nullptr) {
+        *background = empty;
+    }
+    r.excludedNegative = total - std::min(total, r.counted + r.excludedNonFinite + empty);
     if (r.counted > 0) {
         r.logMean = texel[0];
         r.average = static_cast<double>(std::exp(texel[0]));

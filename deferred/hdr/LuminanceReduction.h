@@ -14,10 +14,13 @@ namespace ppfx::deferred {
 
 class LuminanceReduction {
 public:
-    // Needs a current context; returns false after reporting shader errors.
-    bool create(int width, int height, ShaderCache& shaders, Diagnostics& diags);
-    // image: a texture of the created size (RGB used). weights: the luminance weights.
-    LogAverageLuminance measure(GLuint image, const glm::vec3& weights, GLuint emptyVao) const;
+    // Needs a current context; returns false after reporting shader errors. backgroundMask: measure() takes
+    // a GBuffer RT1 whose depth 0 marks pixels to leave out.
+    bool create(int width, int height, bool backgroundMask, ShaderCache& shaders, Diagnostics& diags);
+    // image: a texture of the created size (RGB used). weights: the luminance weights. mask: RT1 when
+    // created with a background mask.
+    LogAverageLuminance measure(GLuint image, const glm::vec3& weights, GLuint emptyVao, GLuint mask = 0,
+                                std::uint64_t* background = nullptr) const;
     // The levels' sizes, first (log pass) to last (1x1), and their memory.
     [[nodiscard]] const std::vector<RenderTarget>& levels() const { return levels_; }
     [[nodiscard]] std::size_t bytes() const;

@@ -9,8 +9,17 @@ namespace ppfx::deferred {
 
 namespace {
 
+EndHdrSettings settingsFor(const RendererPassDef& def, const SceneFeatures& features) {
+    EndHdrSettings s = EndHdrSettings::fromPass(def);
+    s.maskBackground = !features.environment;
+    return s;
+}
+
 void plan(const PlanContext& ctx, PassPlan& p) {
-    const EndHdrSettings s = EndHdrSettings::fromPass(ctx.def);
+    const EndHdrSettings s = settingsFor(ctx.def, ctx.features);
+    if (s.automaticAverage && s.maskBackground) {
+        p.gbufferReads = kReadRT1;
+    }
     p.variants.push_back("EndHDR.frag: " + definesText(EndHdrStage::finalDefines(s)));
     if (s.automaticAverage) {
         for (const auto& [w, h] : LuminanceReduction::levelSizes(ctx.width, ctx.height)) {
@@ -29,7 +38,8 @@ public:
     explicit EndHdrPass(EndHdrStage stage) : stage_(std::move(stage)) {}
 
     void render(FrameState& f) override {
-        last_ = stage_.render(f.targets.current().texture.get(), f.targets.other(), f.time.dt, f.emptyVao);
+        last_ = stage_.render(f.targets.current().texture.get(), f.targets.other(), f.time.dt, f.emptyVao,
+                              f.targets.rt(1));
         f.targets.swap();
     }
 
@@ -38,13 +48,14 @@ public:
         if (!stage_.settings().automaticAverage) {
             std::snprintf(line, sizeof line, "fixed average luminance %.6g", last_.adapted);
         } else {
-            std::snprintf(
-                line, sizeof line,
-                "log-average luminance %.6g over %llu pixels (%llu non-finite, %llu negative left out), "
-                "adapted %.6g",
-                last_.measured.average, static_cast<unsigned long long>(last_.measured.counted),
-                static_cast<unsigned long long>(last_.measured.excludedNonFinite),
-                static_cast<unsigned long long>(last_.measured.excludedNegative), last_.adapted);
+            std::snprintf(line, sizeof line,
+                          "log-average luminance %.6g over %llu pixels (%llu background, %llu non-finite, "
+                          "%llu negative "
+                          "left out), adapted %.6g",
+                          last_.measured.average, static_cast<unsigned long long>(last_.measured.counted),
+                          static_cast<unsigned long long>(last_.background),
+                          static_cast<unsigned long long>(last_.measured.excludedNonFinite),
+                          static_cast<unsigned long long>(last_.measured.excludedNegative), last_.adapted);
         }
         return line;
     }
@@ -57,7 +68,7 @@ private:
 
 std::unique_ptr<DeferredPass> create(PassSetup& s) {
     EndHdrStage stage;
-    if (!stage.create(s.plan.width, s.plan.height, EndHdrSettings::fromPass(s.def), s.shaders, s.diags)) {
+    if (!stage.create(s.plan.width, s.plan.height, settingsFor(s.def, s.plan.features), s.shaders, s.diags)) {
         return nullptr;
     }
     return std::make_unique<EndHdrPass>(std::move(stage));

@@ -19,6 +19,11 @@ PassRegistry builtinPasses() {
     registerLightingPass(r);
     registerEndHdrPass(r);
     registerGBufferDebugPass(r);
+    registerDepthFogPass(r);
+    registerGlowPass(r);
+    registerGodRaysPass(r);
+    registerEdgeAaPass(r);
+    registerDofPass(r);
     return r;
 }
 

@@ -38,5 +38,10 @@ void registerAmbientPass(PassRegistry& r);
 void registerLightingPass(PassRegistry& r);
 void registerEndHdrPass(PassRegistry& r);
 void registerGBufferDebugPass(PassRegistry& r);
+void registerDepthFogPass(PassRegistry& r);
+void registerGlowPass(PassRegistry& r);
+void registerGodRaysPass(PassRegistry& r);
+void registerEdgeAaPass(PassRegistry& r);
+void registerDofPass(PassRegistry& r);
 
 } // namespace ppfx::deferred

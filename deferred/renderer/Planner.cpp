@@ -35,6 +35,9 @@ RenderPlan planRender(const Scene& scene, const RendererDef& renderer, const Ren
             reads |= p.gbufferReads;
         }
     }
+    if (plan.features.environment) {
+        reads |= kReadRT1; // the background is drawn where the depth is 0
+    }
     for (const std::string& aov : request.aovs) {
         if (const GBufferView* v = findGBufferView(aov)) {
             reads |= 1u << v->target;

@@ -1,5 +1,6 @@
 #include "renderer/SceneRenderer.h"
 
+#include "gpu/Uniforms.h"
 #include "hdr/EndHdrStage.h"
 
 namespace ppfx::deferred {
@@ -40,6 +41,10 @@ std::unique_ptr<SceneRenderer> SceneRenderer::create(const Scene& scene, const R
             r->displayEncoded_ = s.gammaCorrection && s.gamma > 0.0;
         }
     }
+    if (scene.environment()) {
+        r->background_ = r->shaders_.get("deferred/screen.vert", "deferred/Background.frag", {}, diags);
+        ok = ok && r->background_ != nullptr;
+    }
     if (!ok) {
         return nullptr;
     }
@@ -73,6 +78,9 @@ void SceneRenderer::renderFrame(const CameraState& camera, const runtime::FrameT
         }
         glBeginQuery(GL_TIME_ELAPSED, queries_[i].get());
         pass->render(frame);
+        if (type == "GBuffer" && background_ != nullptr) {
+            drawBackground(camera);
+        }
         glEndQuery(GL_TIME_ELAPSED);
     }
     if (hdrCapture_ && !captured) {
@@ -86,6 +94,20 @@ void SceneRenderer::renderFrame(const CameraState& camera, const runtime::FrameT
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     firstFrame_ = false;
+}
+
+void SceneRenderer::drawBackground(const CameraState& camera) {
+    const gpu::Program& p = *background_;
+    targets_->current().bindForDrawing();
+    glDisable(GL_BLEND);
+    glUseProgram(p.get());
+    bindTexture(p, "uRT1", 0, targets_->rt(1));
+    bindTexture(p, "uEnvironment", 1, gpu_.environmentLatLong());
+    setUniform(p, "uInverseView", camera.inverseView);
+    setUniform(p, "uOrthographic", camera.orthographic ? 1 : 0);
+    setUniform(p, "ppfx_RayScale", camera.rayScale);
+    glBindVertexArray(emptyVao_.get());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
 const RenderTarget& SceneRenderer::image() const {

@@ -42,6 +42,7 @@ public:
     [[nodiscard]] bool displayEncoded() const { return displayEncoded_; }
 
 private:
+    void drawBackground(const CameraState& camera);
     SceneRenderer(const Scene& scene, RenderPlan plan, const format::SearchPaths& paths,
                   bool gammaCorrection);
 
@@ -52,6 +53,7 @@ private:
     std::unique_ptr<FrameTargets> targets_;
     std::vector<std::pair<std::string, std::unique_ptr<DeferredPass>>> passes_;
     gpu::VertexArrayHandle emptyVao_;
+    const gpu::Program* background_ = nullptr; // when the scene has an environment
     std::vector<gpu::QueryHandle> queries_;
     std::vector<PassTiming> timings_;
     std::optional<RenderTarget> hdrCapture_;

@@ -35,7 +35,10 @@ SceneCamera Scene::defaultCamera(float aspect) const {
     // and rounding would cut them.
     camera.znear = std::max((distance - radius) * 0.9f, radius * 1e-3f);
     camera.zfar = (distance + radius) * 1.1f;
-    camera.world = glm::translate(glm::mat4(1.0f), centre + glm::vec3(0.0f, 0.0f, distance));
+    // A three-quarter view from above (30 degrees up, 30 degrees to the right of +Z): a ground plane or a
+    // flat layout seen straight from +Z would be edge-on and invisible.
+    const glm::vec3 eye = centre + kDefaultViewDirection * distance;
+    camera.world = glm::inverse(glm::lookAt(eye, centre, glm::vec3(0.0f, 1.0f, 0.0f)));
     return camera;
 }
 

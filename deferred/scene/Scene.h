@@ -17,6 +17,10 @@
 
 namespace ppfx::deferred {
 
+// Unit vector from the scene's centre towards the default camera: 30 degrees above the horizon, turned 30
+// degrees from +Z towards +X.
+inline const glm::vec3 kDefaultViewDirection{0.4330127f, 0.5f, 0.75f};
+
 class Scene {
 public:
     struct Parts {
@@ -41,7 +45,8 @@ public:
     // World AABB of all mesh instances; empty when there are none.
     [[nodiscard]] const Aabb& bounds() const { return bounds_; }
 
-    // A perspective camera (45 degree vertical field of view) on +Z of the bounds' centre, looking down -Z,
+    // A perspective camera (45 degree vertical field of view) looking at the bounds' centre from
+    // kDefaultViewDirection,
     // far enough that the bounding sphere fits both fields of view at this aspect, with near and far planes
     // around the sphere. A scene without geometry is framed as the unit cube around the origin.
     [[nodiscard]] SceneCamera defaultCamera(float aspect) const;

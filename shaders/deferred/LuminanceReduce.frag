@@ -10,6 +10,7 @@ void main() {
     float weighted = 0.0;
     float count = 0.0;
     float nonFinite = 0.0;
+    float background = 0.0;
     for (int k = 0; k < 4; ++k) {
         ivec2 p = base + ivec2(k & 1, k >> 1);
         if (p.x >= size.x || p.y >= size.y) {
@@ -19,6 +20,7 @@ void main() {
         weighted += t.g * t.r;
         count += t.g;
         nonFinite += t.b;
+        background += t.a;
     }
-    fragColor = vec4(count > 0.0 ? weighted / count : 0.0, count, nonFinite, 0.0);
+    fragColor = vec4(count > 0.0 ? weighted / count : 0.0, count, nonFinite, background);
 }

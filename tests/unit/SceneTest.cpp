@@ -99,12 +99,16 @@ TEST(SceneDefaultCamera, ContainsTheBoundsAtEveryAspect) {
     for (float aspect : {0.25f, 0.5f, 1.0f, 16.0f / 9.0f, 4.0f}) {
         const SceneCamera cam = scene.defaultCamera(aspect);
         EXPECT_TRUE(framesBox(cam, scene.bounds(), aspect)) << "aspect " << aspect;
-        // Outside the box on +Z, looking down -Z.
-        EXPECT_GT(cam.position().z, scene.bounds().max.z);
-        EXPECT_NEAR(cam.position().x, 6.0f, 1e-4f);
-        EXPECT_NEAR(cam.position().y, 1.5f, 1e-4f);
+        // Outside the box, on the default direction from its centre, looking at the centre with +Y up.
+        const glm::vec3 centre(6.0f, 1.5f, -11.0f);
+        const glm::vec3 toCamera = cam.position() - centre;
+        EXPECT_NEAR(glm::length(glm::normalize(toCamera) - kDefaultViewDirection), 0.0f, 1e-5f);
+        EXPECT_GT(glm::length(toCamera), 0.5f * glm::length(scene.bounds().size()));
         const glm::vec3 forward = glm::mat3(cam.world) * glm::vec3(0, 0, -1);
-        EXPECT_NEAR(forward.z, -1.0f, 1e-6f);
+        EXPECT_NEAR(glm::length(forward + kDefaultViewDirection), 0.0f, 1e-5f);
+        const glm::vec3 up = glm::mat3(cam.world) * glm::vec3(0, 1, 0);
+        EXPECT_GT(up.y, 0.0f);
+        EXPECT_NEAR((glm::mat3(cam.world) * glm::vec3(1, 0, 0)).y, 0.0f, 1e-5f); // no roll
         EXPECT_GT(cam.znear, 0.0f);
         EXPECT_GT(cam.zfar, cam.znear);
     }
