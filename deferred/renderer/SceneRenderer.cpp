@@ -5,21 +5,22 @@
 
 namespace ppfx::deferred {
 
-SceneRenderer::SceneRenderer(const Scene& scene, RenderPlan plan, const format::SearchPaths& paths,
-                             bool gammaCorrection)
-    : scene_(scene), plan_(std::move(plan)), shaders_(paths), gpu_(scene, gammaCorrection) {}
+SceneRenderer::SceneRenderer(const Scene& scene, std::unique_ptr<RendererDef> def,
+                             const format::SearchPaths& paths, bool gammaCorrection)
+    : scene_(scene), def_(std::move(def)), shaders_(paths), gpu_(scene, gammaCorrection) {}
 
 SceneRenderer::~SceneRenderer() = default;
 
-std::unique_ptr<SceneRenderer> SceneRenderer::create(const Scene& scene, const RendererDef& renderer,
+std::unique_ptr<SceneRenderer> SceneRenderer::create(const Scene& scene, RendererDef renderer,
                                                      const RenderRequest& request,
                                                      const format::SearchPaths& paths,
                                                      const PassRegistry& passes, bool captureHdr,
                                                      Diagnostics& diags) {
-    RenderPlan plan = planRender(scene, renderer, request, passes);
-    const RendererPassDef* gbuffer = renderer.find("GBuffer");
+    auto def = std::make_unique<RendererDef>(std::move(renderer));
+    const RendererPassDef* gbuffer = def->find("GBuffer");
     const bool gamma = gbuffer == nullptr || !gbuffer->hasFlag("NoGammaCorrection");
-    std::unique_ptr<SceneRenderer> r(new SceneRenderer(scene, std::move(plan), paths, gamma));
+    std::unique_ptr<SceneRenderer> r(new SceneRenderer(scene, std::move(def), paths, gamma));
+    r->plan_ = planRender(scene, *r->def_, request, passes);
     const RenderPlan& p = r->plan_;
     r->targets_ = std::make_unique<FrameTargets>(p.width, p.height, p.precision, p.gbufferTargets);
     r->emptyVao_ = gpu::createVertexArray();

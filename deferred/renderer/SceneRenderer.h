@@ -21,7 +21,8 @@ class SceneRenderer {
 public:
     // captureHdr: keep a copy of the image as it enters EndHDR (for --hdr); without an EndHDR pass the final
     // image is the HDR one.
-    static std::unique_ptr<SceneRenderer> create(const Scene& scene, const RendererDef& renderer,
+    // The scene must outlive the renderer; the renderer definition is copied (the plan points into it).
+    static std::unique_ptr<SceneRenderer> create(const Scene& scene, RendererDef renderer,
                                                  const RenderRequest& request,
                                                  const format::SearchPaths& paths, const PassRegistry& passes,
                                                  bool captureHdr, Diagnostics& diags);
@@ -43,10 +44,11 @@ public:
 
 private:
     void drawBackground(const CameraState& camera);
-    SceneRenderer(const Scene& scene, RenderPlan plan, const format::SearchPaths& paths,
+    SceneRenderer(const Scene& scene, std::unique_ptr<RendererDef> def, const format::SearchPaths& paths,
                   bool gammaCorrection);
 
     const Scene& scene_;
+    std::unique_ptr<RendererDef> def_; // stable address: plan_'s passes point into it
     RenderPlan plan_;
     ShaderCache shaders_;
     SceneGpu gpu_;

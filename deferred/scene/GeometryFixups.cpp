@@ -93,7 +93,9 @@ void computeTangents(MeshGeometry& g) {
             len = glm::length(t);
         }
         t /= len;
-        const float w = glm::dot(glm::cross(nrm, t), bitan[i]) < 0.0f ? -1.0f : 1.0f;
+        // glTF's v runs down the image while a normal map's +Y points up it, so the bitangent
+        // cross(n, t) * w must follow decreasing v: the opposite of dP/dv.
+        const float w = glm::dot(glm::cross(nrm, t), bitan[i]) > 0.0f ? -1.0f : 1.0f;
         g.tangents[4 * i] = t.x;
         g.tangents[4 * i + 1] = t.y;
         g.tangents[4 * i + 2] = t.z;

@@ -11,7 +11,8 @@ namespace ppfx::deferred {
 void makeFlatNormals(MeshGeometry& g);
 
 // Per-vertex tangents from the UV gradients of adjacent triangles, orthogonalised against the normal, with
-// the bitangent sign in w. Needs normals and uv0; leaves tangents empty otherwise.
+// the bitangent sign in w such that cross(normal, tangent) * w points up the texture image (decreasing v,
+// glTF's convention for normal maps). Needs normals and uv0; leaves tangents empty otherwise.
 void computeTangents(MeshGeometry& g);
 
 } // namespace ppfx::deferred

@@ -2,6 +2,8 @@
 // linear view depth over the far distance, written as (1 - f) * FogColor for the blend One,
 // OneMinusSrcAlpha. The background (depth 0) gets no fog in every mode. Variants: FOG_LINEAR, FOG_EXP,
 // FOG_EXP2.
+#include "deferred/finite.glsl"
+
 uniform sampler2D uRT1;
 uniform vec4 uFogColour;
 uniform float uFogStart;
@@ -13,23 +15,23 @@ uniform float uFloatMax;
 out vec4 fragColor;
 
 float clampOr(float v, float lo, float hi) {
-    return v >= lo ? min(v, hi) : lo;
+    return ppfx_clampOr(v, lo, hi);
 }
 
 float fogFactor(float d) {
-    if (!(d > 0.0)) {
+    if (ppfx_isNan(d) || d <= 0.0) {
         return 1.0;
     }
 #ifdef FOG_LINEAR
     float start = clampOr(uFogStart, -uFloatMax, uFloatMax);
     float end = clampOr(uFogEnd, -uFloatMax, uFloatMax);
     float range = end - start;
-    if (!(range > 0.0)) {
+    if (range <= 0.0) {
         return d < end ? 1.0 : 0.0;
     }
     return clamp((end - d) / range, 0.0, 1.0);
 #else
-    if (!(uFogDensity > 0.0)) {
+    if (ppfx_isNan(uFogDensity) || uFogDensity <= 0.0) {
         return 1.0;
     }
     float x = d * uFogDensity;
@@ -43,7 +45,7 @@ float fogFactor(float d) {
 
 void main() {
     float z = texelFetch(uRT1, ivec2(gl_FragCoord.xy), 0).b;
-    float d = z > 0.0 ? z / max(uFar, 1.17549435e-38) : 0.0;
-    float fog = 1.0 - clamp(fogFactor(d), 0.0, 1.0);
+    float d = (!ppfx_isNan(z) && z > 0.0) ? z / max(uFar, 1.17549435e-38) : 0.0;
+    float fog = 1.0 - ppfx_clampOr(fogFactor(d), 0.0, 1.0);
     fragColor = fog * uFogColour;
 }

@@ -105,7 +105,7 @@ void main() {
     tn.xy *= uNormalMapScale;
     n = normalize(tn.x * t + tn.y * b + tn.z * n);
 #endif
-    if (!(n.x == n.x) || !(n.y == n.y) || !(n.z == n.z)) {
+    if (ppfx_isNan(n.x) || ppfx_isNan(n.y) || ppfx_isNan(n.z)) {
         n = vec3(0.0, 0.0, 1.0); // a degenerate normal must not put NaN into the GBuffer
     }
 

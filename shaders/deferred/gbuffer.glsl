@@ -3,6 +3,8 @@
 // operation (its tests bound the error of this exact arithmetic).
 #pragma once
 
+#include "deferred/finite.glsl"
+
 // P = ((2 uv - 1) * (ppfx_RayScale * z + ppfx_RayOffset), -z): perspective and orthographic cameras alike
 // (deferred/gpu/CameraState.h).
 uniform vec2 ppfx_RayScale;
@@ -15,7 +17,7 @@ vec3 gbuffer_viewPosition(vec2 uv, float z) {
 // Every input decodes to a unit vector: the cleared background (0,0) and points outside the disc land on
 // its rim (n.z = -1); NaN gives (0,0,1).
 vec3 gbuffer_decodeNormal(vec2 enc) {
-    if (!(enc.x == enc.x) || !(enc.y == enc.y)) {
+    if (ppfx_isNan(enc.x) || ppfx_isNan(enc.y)) {
         return vec3(0.0, 0.0, 1.0);
     }
     vec2 f2 = clamp(enc, 0.0, 1.0) * 4.0 - 2.0;

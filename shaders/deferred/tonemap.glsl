@@ -3,14 +3,16 @@
 // level floored at 1e-30, and Ls / Lw^2 evaluated as (Ls / Lw) / Lw so nothing overflows.
 #pragma once
 
+#include "deferred/finite.glsl"
+
 uniform vec3 uLuminanceWeights;
 uniform float uKey;
 uniform float uWhiteLevel;
 uniform float uAverageLuminance; // the adapted log-average (or the fixed AverageLuminance)
-uniform float uFloatMax;         // 3.4028235e38, a uniform so the compiler cannot fold the NaN tests away
+uniform float uFloatMax;         // 3.4028235e38
 
 float tonemap_clampOr(float v, float lo, float hi) {
-    return v >= lo ? min(v, hi) : lo; // NaN -> lo
+    return ppfx_clampOr(v, lo, hi);
 }
 
 vec3 tonemap_sanitise(vec3 c) {

@@ -5,6 +5,7 @@
 #include "DiagnosticMatchers.h"
 #include "TestSupport.h"
 #include "image/ImageFile.h"
+#include "scene/GeometryFixups.h"
 
 #include <cmath>
 #include <cstring>
@@ -439,6 +440,30 @@ TEST(SceneLoader, CubeWithNormalMapGetsTangentsAndADataTexture) {
         EXPECT_NEAR(glm::length(t), 1.0f, 1e-5f);
         EXPECT_NEAR(glm::dot(t, n), 0.0f, 1e-5f);
         EXPECT_EQ(std::abs(g.tangents[4 * i + 3]), 1.0f);
+    }
+}
+
+TEST(SceneLoader, GeneratedTangentsPointTheBitangentUpTheImage) {
+    // A quad facing +Z with u to the right and v down the image (glTF's image convention): the tangent is +X
+    // and cross(n, t) * w must be +Y, the direction a normal map's green channel means.
+    MeshGeometry g;
+    g.positions = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
+    g.normals = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+    g.uv0 = {0, 1, 1, 1, 1, 0, 0, 0};
+    g.indices = {0, 1, 2, 0, 2, 3};
+    computeTangents(g);
+    ASSERT_EQ(g.tangents.size(), 16u);
+    for (std::size_t i = 0; i < 4; ++i) {
+        const glm::vec3 t(g.tangents[4 * i], g.tangents[4 * i + 1], g.tangents[4 * i + 2]);
+        const glm::vec3 b = glm::cross(glm::vec3(0, 0, 1), t) * g.tangents[4 * i + 3];
+        EXPECT_NEAR(t.x, 1.0f, 1e-6f);
+        EXPECT_NEAR(b.y, 1.0f, 1e-6f);
+    }
+    // Mirrored texture (v up the quad): the sign flips, the bitangent still follows the image's up.
+    g.uv0 = {0, 0, 1, 0, 1, 1, 0, 1};
+    computeTangents(g);
+    for (std::size_t i = 0; i < 4; ++i) {
+        EXPECT_EQ(g.tangents[4 * i + 3], -1.0f);
     }
 }
 

@@ -1,0 +1,18 @@
+// NaN and Inf tests by the bits. Comparisons cannot be trusted for this: GLSL compilers may assume there are
+// no NaNs and rewrite x != x as false or !(a <= b) as a > b (Mesa does), so every guard of the deferred
+// shaders that must see NaN uses these.
+#pragma once
+
+bool ppfx_isNan(float v) {
+    uint b = floatBitsToUint(v);
+    return (b & 0x7f800000u) == 0x7f800000u && (b & 0x007fffffu) != 0u;
+}
+
+bool ppfx_isFinite(float v) {
+    return (floatBitsToUint(v) & 0x7f800000u) != 0x7f800000u;
+}
+
+// NaN -> lo, otherwise clamped to [lo, hi] (clamp alone passes NaN through or not, by the driver's whim).
+float ppfx_clampOr(float v, float lo, float hi) {
+    return ppfx_isNan(v) ? lo : clamp(v, lo, hi);
+}
