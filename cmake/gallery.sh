@@ -31,6 +31,6 @@ for input in photo hdr; do
     [ "$name" = SeedExample ] && continue # the seed's example chain (a sketch on old film) is not one of the 39
     while IFS= read -r -d '' a; do args+=("$a"); done < <(tile "$tmp/$name$suffix.png" "$name")
   done
-  oiiotool "${args[@]}" --mosaic:pad=4 8x5 -o "$out/contact-sheet$suffix.png"
+  oiiotool "${args[@]}" --mosaic:pad=4 7x6 -o "$out/contact-sheet$suffix.png"
   echo "$out/contact-sheet$suffix.png"
 done

@@ -8,7 +8,8 @@ file(GLOB PPFX_DEFERRED_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/renderer/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/hdr/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/passes/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/passes/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/effects/*.cpp)
 add_library(ppfx_deferred STATIC ${PPFX_DEFERRED_SOURCES})
 target_include_directories(ppfx_deferred PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ppfx_deferred PUBLIC ppfx_core glm::glm PRIVATE TinyGLTF::TinyGLTF pugixml::pugixml OpenGL::OpenGL nlohmann_json::nlohmann_json)

@@ -75,8 +75,8 @@ bool EndHdrStage::create(int width, int height, const EndHdrSettings& settings, 
         if (settings.originalColourScaling) {
             d.emplace_back("ORIGINAL_COLOUR_SCALING", "1");
         }
-        if (!bloom_.create(width, height, settings.bloomDownscale, settings.bloomBlurPasses, GL_RGBA16F, d,
-                           shaders, diags)) {
+        if (!bloom_.create(width, height, settings.bloomDownscale, settings.bloomBlurPasses,
+                           settings.bloomFormat, d, shaders, diags)) {
             return false;
         }
     }
@@ -90,17 +90,15 @@ std::size_t EndHdrStage::bytes() const {
 namespace {
 
 void setToneMapUniforms(const gpu::Program& p, const EndHdrSettings& s, double average) {
-    setUniform(p, "uLuminanceWeights", s.luminanceWeights);
-    setUniform(p, "uKey", static_cast<float>(s.key));
-    setUniform(p, "uWhiteLevel", static_cast<float>(s.whiteLevel));
-    setUniform(p, "uAverageLuminance", static_cast<float>(average));
-    setUniform(p, "uFloatMax", std::numeric_limits<float>::max());
+    setUniform(p, "LuminanceConvert", s.luminanceWeights);
+    setUniform(p, "Key", static_cast<float>(s.key));
+    setUniform(p, "WhiteLevel", static_cast<float>(s.whiteLevel));
+    setUniform(p, "AverageLuminance", static_cast<float>(average));
 }
 
 } // namespace
 
-EndHdrFrame EndHdrStage::render(GLuint image, const RenderTarget& output, double dt, GLuint emptyVao,
-                                GLuint mask) {
+EndHdrFrame EndHdrStage::measure(GLuint image, double dt, GLuint emptyVao, GLuint mask) {
     EndHdrFrame frame;
     glDisable(GL_BLEND);
     glDisable(GL_DEPTH_TEST);
@@ -120,21 +118,31 @@ EndHdrFrame EndHdrStage::render(GLuint image, const RenderTarget& output, double
         average = *adapted_;
     }
     frame.adapted = average;
-    GLuint bloom = 0;
-    if (bloomRuns(settings_)) {
-        const gpu::Program& down = *bloom_.downProgram();
-        setToneMapUniforms(down, settings_, average);
-        setUniform(down, "uBrightThreshold", static_cast<float>(settings_.bloomThreshold));
-        bloom = bloom_.run(image, emptyVao);
+    return frame;
+}
+
+GLuint EndHdrStage::bloom(GLuint image, double average, GLuint emptyVao) {
+    if (!bloomRuns(settings_)) {
+        return 0;
     }
+    const gpu::Program& down = *bloom_.downProgram();
+    setToneMapUniforms(down, settings_, average);
+    setUniform(down, "BloomBrightThreshold", static_cast<float>(settings_.bloomThreshold));
+    return bloom_.run(image, emptyVao);
+}
+
+EndHdrFrame EndHdrStage::render(GLuint image, const RenderTarget& output, double dt, GLuint emptyVao,
+                                GLuint mask) {
+    const EndHdrFrame frame = measure(image, dt, emptyVao, mask);
+    const double average = frame.adapted;
+    const GLuint bloom = this->bloom(image, average, emptyVao);
     glUseProgram(final_->get());
     setToneMapUniforms(*final_, settings_, average);
-    setUniform(*final_, "uBloomFactor", static_cast<float>(settings_.bloomFactor));
-    setUniform(*final_, "uInverseGamma",
-               static_cast<float>(settings_.gamma > 0.0 ? 1.0 / settings_.gamma : 1.0));
-    bindTexture(*final_, "uImage", 0, image);
+    setUniform(*final_, "BloomFactor", static_cast<float>(settings_.bloomFactor));
+    setUniform(*final_, "Gamma", static_cast<float>(settings_.gamma));
+    bindTexture(*final_, "SourceColor", 0, image);
     if (bloom != 0) {
-        bindTexture(*final_, "uBloom", 1, bloom);
+        bindTexture(*final_, "Bloom", 1, bloom);
     }
     output.bindForDrawing();
     glBindVertexArray(emptyVao);

@@ -35,6 +35,9 @@ struct EndHdrSettings {
     // Leave pixels without a surface out of the average (the renderer without an environment: empty space
     // is not dark light). measure() then needs the GBuffer's RT1.
     bool maskBackground = false;
+    // The bloom's targets: half floats as the original; float where the image is float (a half-float bloom
+    // adds its rounding, ~1e-5 here, to every pixel).
+    unsigned bloomFormat = 0x881A; // GL_RGBA16F
 
     static EndHdrSettings fromPass(const RendererPassDef& def);
 };
@@ -54,6 +57,10 @@ public:
     // the previous frame; the first frame adapts to its own luminance.
     // mask: the GBuffer's RT1 when settings.maskBackground.
     EndHdrFrame render(GLuint image, const RenderTarget& output, double dt, GLuint emptyVao, GLuint mask = 0);
+    // The pieces of render(), for the library's EndHDR effect, whose material shader does the final step:
+    // the luminance measurement with the adaptation step, and the bloom texture (0 when the bloom is off).
+    EndHdrFrame measure(GLuint image, double dt, GLuint emptyVao, GLuint mask = 0);
+    GLuint bloom(GLuint image, double average, GLuint emptyVao);
     void resetAdaptation() { adapted_.reset(); }
 
     [[nodiscard]] std::size_t bytes() const;

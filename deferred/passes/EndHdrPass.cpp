@@ -9,14 +9,16 @@ namespace ppfx::deferred {
 
 namespace {
 
-EndHdrSettings settingsFor(const RendererPassDef& def, const SceneFeatures& features) {
+EndHdrSettings settingsFor(const RendererPassDef& def, const SceneFeatures& features,
+                           GBufferPrecision precision) {
     EndHdrSettings s = EndHdrSettings::fromPass(def);
     s.maskBackground = !features.environment;
+    s.bloomFormat = precision == GBufferPrecision::Half ? GL_RGBA16F : GL_RGBA32F;
     return s;
 }
 
 void plan(const PlanContext& ctx, PassPlan& p) {
-    const EndHdrSettings s = settingsFor(ctx.def, ctx.features);
+    const EndHdrSettings s = settingsFor(ctx.def, ctx.features, ctx.renderer.precision);
     if (s.automaticAverage && s.maskBackground) {
         p.gbufferReads = kReadRT1;
     }
@@ -28,8 +30,8 @@ void plan(const PlanContext& ctx, PassPlan& p) {
     }
     if (EndHdrStage::bloomRuns(s)) {
         const auto [w, h] = EndHdrStage::bloomSize(ctx.width, ctx.height, s.bloomDownscale);
-        p.targets.push_back(targetSpec("EndHDR.bloomA", w, h, GL_RGBA16F));
-        p.targets.push_back(targetSpec("EndHDR.bloomB", w, h, GL_RGBA16F));
+        p.targets.push_back(targetSpec("EndHDR.bloomA", w, h, s.bloomFormat));
+        p.targets.push_back(targetSpec("EndHDR.bloomB", w, h, s.bloomFormat));
     }
 }
 
@@ -68,7 +70,8 @@ private:
 
 std::unique_ptr<DeferredPass> create(PassSetup& s) {
     EndHdrStage stage;
-    if (!stage.create(s.plan.width, s.plan.height, settingsFor(s.def, s.plan.features), s.shaders, s.diags)) {
+    if (!stage.create(s.plan.width, s.plan.height, settingsFor(s.def, s.plan.features, s.plan.precision),
+                      s.shaders, s.diags)) {
         return nullptr;
     }
     return std::make_unique<EndHdrPass>(std::move(stage));

@@ -15,6 +15,7 @@ const PassImplementation* PassRegistry::find(std::string_view type) const {
 PassRegistry builtinPasses() {
     PassRegistry r;
     registerGBufferPass(r);
+    registerAoPasses(r);
     registerAmbientPass(r);
     registerLightingPass(r);
     registerEndHdrPass(r);

@@ -38,6 +38,7 @@ void registerAmbientPass(PassRegistry& r);
 void registerLightingPass(PassRegistry& r);
 void registerEndHdrPass(PassRegistry& r);
 void registerGBufferDebugPass(PassRegistry& r);
+void registerAoPasses(PassRegistry& r); // HBAO and HDAO
 void registerDepthFogPass(PassRegistry& r);
 void registerGlowPass(PassRegistry& r);
 void registerGodRaysPass(PassRegistry& r);

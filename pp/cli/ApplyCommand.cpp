@@ -153,7 +153,9 @@ Command addApplyCommand(CLI::App& root, CommonOptions& common) {
     cmd->add_option("-i,--input", o->input, "input image (PNG, JPEG, EXR, HDR, TIFF)")->required();
     cmd->add_option("-o,--output", o->output, "output image; written atomically, never the input")
         ->required();
-    cmd->add_option("--set", o->sets, "override a parameter: MATERIAL.PARAM=VALUE, PASSINDEX.PARAM=VALUE or CLASS.ATTRIBUTE=VALUE");
+    cmd->add_option(
+        "--set", o->sets,
+        "override a parameter: MATERIAL.PARAM=VALUE, PASSINDEX.PARAM=VALUE or CLASS.ATTRIBUTE=VALUE");
     cmd->add_option("--time", o->time, "clock time in seconds for animated effects (default 0)");
     cmd->add_option("--frame", o->frame, "frame number; the time becomes FRAME/FPS")
         ->check(CLI::NonNegativeNumber);

@@ -61,13 +61,15 @@ std::string framePath(const std::string& pattern, int frame, bool& perFrame) {
 
 bool checkOutput(const std::string& path, const std::string& scene, const char* what, Diagnostics& diags) {
     const SourceLocation loc{path, 0, 0};
+    // The scene first: overwriting it would lose the user's data, whatever the extension says.
+    if (image::sameFile(scene, path)) {
+        diags.error("PPR003", loc,
+                    std::string("the ") + what + " would overwrite the scene file '" + scene + "'");
+        return false;
+    }
     if (!image::isSupportedExtension(path)) {
         diags.error("PPI005", loc,
                     std::string("unsupported ") + what + " file type (use .png, .jpg, .exr, .hdr, .tif)");
-        return false;
-    }
-    if (image::sameFile(scene, path)) {
-        diags.error("PPR003", loc, "the output would overwrite the scene file '" + scene + "'");
         return false;
     }
     return true;

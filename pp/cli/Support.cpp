@@ -1,6 +1,7 @@
 #include "cli/Support.h"
 
 #include "classes/Builtins.h"
+#include "effects/DeferredClasses.h"
 
 #include <iostream>
 
@@ -26,6 +27,7 @@ format::SearchPaths searchPaths(const CommonOptions& o) {
 runtime::Registries builtinRegistries() {
     runtime::Registries r;
     effects::registerBuiltins(r);
+    deferred::registerDeferredClasses(r);
     return r;
 }
 

@@ -151,6 +151,7 @@ struct PassGpu {
     bool usesScene = false;
     bool sourceRect = false;
     bool sceneRect = false;
+    std::unique_ptr<PassGpuHook> hook; // the pass's class's GPU work, if any
 };
 
 struct SlotGpu {
@@ -247,6 +248,12 @@ std::unique_ptr<ChainInstance> ChainInstance::create(LoadedChain chain, const Re
             }
             programs[key] = pg.program; // a failed build is remembered too: its errors are reported once
         }
+        if (!lp.def.className.empty()) {
+            if (const PassClassInfo* info = registries.classes.find(lp.def.className);
+                info != nullptr && info->gpu) {
+                pg.hook = info->gpu();
+            }
+        }
         if (!pg.program) {
             impl->passes.push_back(std::move(pg));
             continue;
@@ -334,6 +341,12 @@ std::unique_ptr<ChainInstance> ChainInstance::create(LoadedChain chain, const Re
                 continue;
             }
             const ParamValue* pv = lp.params.find(uname);
+            if (pg.hook) {
+                const std::vector<std::string> provided = pg.hook->providedTextures();
+                if (std::find(provided.begin(), provided.end(), uname) != provided.end()) {
+                    continue;
+                }
+            }
             if ((pv == nullptr || pv->type != format::ParamType::Texture) &&
                 uname.find('[') == std::string::npos) {
                 diags.error("PPS009", sr.location,
@@ -411,6 +424,23 @@ bool ChainInstance::prepare(int width, int height, image::Encoding inputEncoding
                         " MiB of render targets");
         return false;
     }
+    for (const plan::Step& st : plan_.steps) {
+        if (st.kind != plan::StepKind::Pass) {
+            continue;
+        }
+        PassGpu& pg = impl_->passes[static_cast<std::size_t>(st.pass)];
+        if (!pg.hook) {
+            continue;
+        }
+        const int w =
+            st.source < 0 ? plan_.inputWidth : plan_.steps[static_cast<std::size_t>(st.source)].width;
+        const int h =
+            st.source < 0 ? plan_.inputHeight : plan_.steps[static_cast<std::size_t>(st.source)].height;
+        if (!pg.hook->prepare(w, h, chain_.passes[static_cast<std::size_t>(st.pass)].params, impl_->paths,
+                              diags)) {
+            return false;
+        }
+    }
     impl_->prepared = true;
     return true;
 }
@@ -485,6 +515,23 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
     for (std::size_t si = 0; si < plan_.steps.size(); ++si) {
         const plan::Step& st = plan_.steps[si];
         SlotGpu& slot = im.slots[static_cast<std::size_t>(st.slot)];
+        // A class's GPU work runs first, on its own state; then this loop's state is set again.
+        ParameterBlock hookedParams;
+        std::vector<std::pair<std::string, unsigned>> hookTextures;
+        const bool hooked =
+            st.kind == plan::StepKind::Pass && im.passes[static_cast<std::size_t>(st.pass)].hook;
+        if (hooked) {
+            hookedParams = chain_.passes[static_cast<std::size_t>(st.pass)].params;
+            im.passes[static_cast<std::size_t>(st.pass)].hook->beforeDraw(textureOf(st.source, false), time,
+                                                                          hookedParams, hookTextures);
+            glBindVertexArray(im.vao.get());
+            glDisable(GL_BLEND);
+            glDisable(GL_DEPTH_TEST);
+            glDisable(GL_STENCIL_TEST);
+            glDisable(GL_CULL_FACE);
+            glDisable(GL_SCISSOR_TEST);
+            glDisable(GL_FRAMEBUFFER_SRGB);
+        }
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, slot.fbo.get());
         glViewport(0, 0, st.width, st.height);
         const bool opaque =
@@ -512,6 +559,7 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
         }
         const LoadedPass& lp = chain_.passes[static_cast<std::size_t>(st.pass)];
         PassGpu& pg = im.passes[static_cast<std::size_t>(st.pass)];
+        const ParameterBlock& params = hooked ? hookedParams : lp.params;
         PassReport& rep = reports_[static_cast<std::size_t>(st.pass)];
         rep.name = lp.name();
         rep.material = lp.def.materialPath;
@@ -536,13 +584,13 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
                 }
             }
         };
-        for (const auto& [name, value] : lp.params.all()) {
+        for (const auto& [name, value] : params.all()) {
             if (value.type != format::ParamType::Texture) {
                 put(name, value.values);
             }
         }
         // Runtime-filled names override whatever the material holds.
-        if (!lp.params.has(std::string(builtin::EffectWeight))) {
+        if (!params.has(std::string(builtin::EffectWeight))) {
             put(std::string(builtin::EffectWeight), {1.0});
         }
         put(std::string(builtin::TargetDimension),
@@ -556,7 +604,7 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
                                                              : std::pair<int, int>{scnW, scnH};
         for (int n = 0;; ++n) {
             const ParamValue* pk =
-                lp.params.find(std::string(builtin::PixelKernel) + "[" + std::to_string(n) + "]");
+                params.find(std::string(builtin::PixelKernel) + "[" + std::to_string(n) + "]");
             if (pk == nullptr) {
                 break;
             }
@@ -586,6 +634,16 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
             glBindSampler(bt.unit, im.sampler(bt.source, bt.target == GL_TEXTURE_RECTANGLE));
             rep.textures.emplace_back(
                 bt.name, bt.source.generator.empty() ? bt.source.file : "generated: " + bt.source.generator);
+        }
+        GLuint extraUnit = kFirstTextureUnit + static_cast<GLuint>(pg.textures.size());
+        for (const auto& [name, texture] : hookTextures) {
+            if (const gpu::UniformInfo* u = pg.program->uniform(name)) {
+                glBindTextureUnit(extraUnit, texture);
+                glBindSampler(extraUnit, 0);
+                glProgramUniform1i(prog, u->location, static_cast<GLint>(extraUnit));
+                ++extraUnit;
+                rep.textures.emplace_back(name, "rendered by class " + lp.def.className);
+            }
         }
         glDrawArrays(GL_TRIANGLES, 0, 3);
     }

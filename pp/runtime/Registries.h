@@ -4,6 +4,7 @@
 
 #include "base/Diagnostic.h"
 #include "format/MaterialDef.h"
+#include "format/SearchPaths.h"
 #include "image/Image.h"
 #include "runtime/ParameterBlock.h"
 
@@ -56,6 +57,25 @@ public:
                         const ControllerScope& scope) = 0;
 };
 
+// GPU work of a special class for its pass, before the pass draws: measurements of the pass's input that
+// become parameters, and textures it renders for the pass's shader (EndHDR's log-average luminance and
+// bloom). Only a class named by Pass/@Class gets one, for that pass. The GL context is current in both calls;
+// a hook may change any GL state (the runtime sets its own again afterwards).
+class PassGpuHook {
+public:
+    virtual ~PassGpuHook() = default;
+    // Once the chain is planned: the size of the pass's SourceColor and the pass's parameters. Returns false
+    // after reporting errors (shader compilation).
+    virtual bool prepare(int sourceWidth, int sourceHeight, const ParameterBlock& params,
+                         const format::SearchPaths& paths, Diagnostics& diags) = 0;
+    // Before every draw of the pass: may change params (this frame's copy) and add textures by sampler
+    // name (GL texture names, sampled with their own filtering).
+    virtual void beforeDraw(unsigned sourceTexture, const FrameTime& time, ParameterBlock& params,
+                            std::vector<std::pair<std::string, unsigned>>& textures) = 0;
+    // The sampler names beforeDraw supplies, which the material therefore need not declare.
+    [[nodiscard]] virtual std::vector<std::string> providedTextures() const { return {}; }
+};
+
 // A special pass class (the original's SNMPostProcess* controllers). Named by Pass/@Class or <Controller
 // Class>.
 struct PassClassInfo {
@@ -66,6 +86,8 @@ struct PassClassInfo {
     std::function<void(const ParameterBlock& attributes, const ControllerScope& scope)> configure;
     // The per-frame part; may be empty.
     std::function<std::unique_ptr<PassController>()> create;
+    // GPU work for a pass that names the class; may be empty.
+    std::function<std::unique_ptr<PassGpuHook>()> gpu;
 };
 
 class PassClassRegistry {

@@ -4,7 +4,7 @@
 // bright pass max(0, c - threshold), on all four channels as the original.
 #ifdef BLOOM
 #include "deferred/tonemap.glsl"
-uniform float uBrightThreshold;
+uniform float BloomBrightThreshold;
 #endif
 
 uniform sampler2D uSource;
@@ -31,7 +31,7 @@ void main() {
     c.rgb = tonemap(c.rgb);
     c.a = clamp(c.a, 0.0, 1.0);
 #endif
-    c = max(vec4(0.0), c - vec4(uBrightThreshold));
+    c = max(vec4(0.0), c - vec4(BloomBrightThreshold));
 #endif
     fragColor = c;
 }

@@ -52,8 +52,8 @@ std::vector<std::string> effectNames() {
 INSTANTIATE_TEST_SUITE_P(Library, EffectApplyTest, ::testing::ValuesIn(effectNames()),
                          [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
 
-TEST(EffectLibraryTest, HasTheThirtyNineEffectsAndTheSeedsExample) {
-    EXPECT_EQ(effectNames().size(), 40u);
+TEST(EffectLibraryTest, HasTheThirtyNineEffectsTheSeedsExampleAndEndHDR) {
+    EXPECT_EQ(effectNames().size(), 41u);
 }
 
 } // namespace

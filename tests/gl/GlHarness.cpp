@@ -2,6 +2,7 @@
 
 #include "TestSupport.h"
 #include "classes/Builtins.h"
+#include "effects/DeferredClasses.h"
 #include "gpu/ImageTransfer.h"
 #include "runtime/ChainLoader.h"
 
@@ -27,6 +28,7 @@ const runtime::Registries& registries() {
     static const runtime::Registries r = [] {
         runtime::Registries x;
         effects::registerBuiltins(x);
+        deferred::registerDeferredClasses(x);
         return x;
     }();
     return r;

@@ -2,6 +2,7 @@
 
 #include "GlHarness.h"
 #include "TestSupport.h"
+#include "effects/DeferredClasses.h"
 #include "image/ImageFile.h"
 #include "reference/Reference.h"
 
@@ -122,6 +123,7 @@ ReferenceResult checkPass(const runtime::LoadedPass& pass, const std::string& fo
     const bool alpha = format != "R8G8B8";
     reference::ReferenceRegistry refs;
     reference::registerBuiltinReferences(refs);
+    deferred::registerDeferredReferences(refs);
     const reference::ReferenceFunction* fn = refs.find(material);
     if (fn == nullptr) {
         ADD_FAILURE() << "no reference registered for " << material;

@@ -1,6 +1,7 @@
 // Every chain and material the repository ships loads cleanly: no error, no warning.
 #include "TestSupport.h"
 #include "classes/Builtins.h"
+#include "effects/DeferredClasses.h"
 #include "format/MaterialParser.h"
 #include "runtime/ChainLoader.h"
 #include "shader/ShaderSource.h"
@@ -26,6 +27,7 @@ std::vector<fs::path> filesWithExtension(const fs::path& root, const std::string
 TEST(CorpusTest, EveryShippedChainLoadsWithoutDiagnostics) {
     runtime::Registries reg;
     effects::registerBuiltins(reg);
+    deferred::registerDeferredClasses(reg);
     const auto paths = format::SearchPaths::forDataDir(sourceDir().string());
     const auto chains = filesWithExtension(sourceDir() / "effects", ".pp");
     ASSERT_GE(chains.size(), 7u);

@@ -2,6 +2,7 @@
 // every special class listed.
 #include "TestSupport.h"
 #include "classes/Builtins.h"
+#include "effects/DeferredClasses.h"
 
 #include <fstream>
 #include <gtest/gtest.h>
@@ -35,12 +36,13 @@ TEST(DocsEffectsTest, EveryEffectHasAPageAPictureAndARowInTheIndex) {
         EXPECT_NE(index.find("(effects/" + name + ".md)"), std::string::npos)
             << name << " missing from docs/effects.md";
     }
-    EXPECT_EQ(count, 40);
+    EXPECT_EQ(count, 41);
 }
 
 TEST(DocsEffectsTest, EverySpecialClassIsListed) {
     runtime::Registries r;
     effects::registerBuiltins(r);
+    deferred::registerDeferredClasses(r);
     const std::string index = slurp(sourceDir() / "docs/effects.md");
     ASSERT_GE(r.classes.names().size(), 36u);
     for (const std::string& c : r.classes.names()) {
