@@ -8,7 +8,7 @@ packages=(
   libglm-dev libopenimageio-dev openimageio-tools nlohmann-json3-dev
   libegl-dev libgl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0
   libpugixml-dev libcli11-dev libfmt-dev
-  libfreetype-dev fonts-dejavu-core libtinygltf-dev
+  libfreetype-dev fonts-dejavu-core libtinygltf-dev assimp-testmodels
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
 )

@@ -35,9 +35,12 @@ public:
     [[nodiscard]] const GeometryGpu& geometry(const MeshInstance& inst) const;
     // The GL texture of a material slot, 0 when the slot is empty.
     [[nodiscard]] GLuint texture(const TextureSlot& slot) const;
-    // The environment as a cube map (0 when the scene has none), for reflections; and as the lat-long 2D
-    // texture, for the background.
+    // The environment as the lat-long 2D texture, for the background, and as a cube map, for reflections
+    // (0 when the scene has none).
     [[nodiscard]] GLuint environmentLatLong() const { return environment_.get(); }
+    [[nodiscard]] GLuint environmentCube() const { return environmentCube_.get(); }
+    // Made by the renderer, which has the shaders for it (gpu/EnvironmentCube.h).
+    void setEnvironmentCube(gpu::TextureHandle cube) { environmentCube_ = std::move(cube); }
     [[nodiscard]] const Scene& scene() const { return scene_; }
     [[nodiscard]] std::size_t bytes() const { return bytes_; }
 
@@ -46,6 +49,7 @@ private:
     std::map<const MeshGeometry*, GeometryGpu> geometry_;
     std::vector<TextureGpu> textures_;
     gpu::TextureHandle environment_;
+    gpu::TextureHandle environmentCube_;
     std::size_t bytes_ = 0;
 };
 

@@ -116,8 +116,8 @@ private:
         bind("uLightMap", m.lightMap);
         bind("uGlowMap", m.glowMap);
         bind("uReflectionMap", m.reflectionMap);
-        if (f.gpu.environmentLatLong() != 0) {
-            bindTexture(p, "uEnvironment", unit++, f.gpu.environmentLatLong());
+        if (f.gpu.environmentCube() != 0) {
+            bindTexture(p, "uEnvironmentCube", unit++, f.gpu.environmentCube());
         }
         const GeometryGpu& g = f.gpu.geometry(inst);
         glBindVertexArray(g.vao.get());

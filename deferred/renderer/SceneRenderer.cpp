@@ -1,5 +1,6 @@
 #include "renderer/SceneRenderer.h"
 
+#include "gpu/EnvironmentCube.h"
 #include "gpu/Uniforms.h"
 #include "hdr/EndHdrStage.h"
 
@@ -44,7 +45,10 @@ std::unique_ptr<SceneRenderer> SceneRenderer::create(const Scene& scene, Rendere
     }
     if (scene.environment()) {
         r->background_ = r->shaders_.get("deferred/screen.vert", "deferred/Background.frag", {}, diags);
-        ok = ok && r->background_ != nullptr;
+        gpu::TextureHandle cube =
+            makeEnvironmentCube(r->gpu_.environmentLatLong(), scene.environment()->width, r->shaders_, diags);
+        ok = ok && r->background_ != nullptr && cube;
+        r->gpu_.setEnvironmentCube(std::move(cube));
     }
     if (!ok) {
         return nullptr;

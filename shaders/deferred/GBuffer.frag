@@ -35,7 +35,7 @@ uniform sampler2D uEmissiveMap;          // sRGB view
 uniform sampler2D uLightMap;             // sRGB view
 uniform sampler2D uGlowMap;
 uniform sampler2D uReflectionMap;        // sphere map, sRGB view
-uniform sampler2D uEnvironment;          // lat-long, linear
+uniform samplerCube uEnvironmentCube;    // the scene's environment, linear
 
 const float kPi = 3.14159265358979;
 
@@ -45,12 +45,6 @@ float specularExponent(float roughness) {
     float r = clamp(roughness, 0.0, 1.0);
     float r4 = r * r * r * r;
     return r4 <= 2.0 / 2050.0 ? 2048.0 : clamp(2.0 / r4 - 2.0, 1.0, 2048.0);
-}
-
-vec4 latLong(sampler2D env, vec3 d) {
-    // u around the vertical axis (-Z at the centre), v from the bottom (-Y) to the top (+Y).
-    vec2 uv = vec2(0.5 + atan(d.x, -d.z) / (2.0 * kPi), 0.5 + asin(clamp(d.y, -1.0, 1.0)) / kPi);
-    return textureLod(env, uv, 0.0);
 }
 
 void main() {
@@ -115,7 +109,7 @@ void main() {
     float m = max(2.0 * sqrt(r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0)), 1.17549435e-38);
     vec3 reflection = texture(uReflectionMap, vec2(r.x / m + 0.5, 1.0 - (r.y / m + 0.5))).rgb;
 #else
-    vec3 reflection = latLong(uEnvironment, r).rgb;
+    vec3 reflection = texture(uEnvironmentCube, r).rgb;
 #endif
     float reflectivity = 1.0;
 #ifdef FRESNEL_REFLECTION
