@@ -57,8 +57,11 @@ std::string planReportText(const RenderPlan& plan, const SceneRenderer* renderer
         if (p.runs) {
             o << "  run   " << p.type;
             if (const PassTiming* t = timingOf(renderer, p.type)) {
-                char ms[32];
+                char ms[64];
                 std::snprintf(ms, sizeof ms, "  %.3f ms", t->milliseconds);
+                if (t->wallMilliseconds > 0.0) {
+                    std::snprintf(ms, sizeof ms, "  %.3f ms (wall %.3f ms)", t->milliseconds, t->wallMilliseconds);
+                }
                 o << ms;
             }
             o << "\n";
@@ -127,6 +130,9 @@ std::string planReportJson(const RenderPlan& plan, const SceneRenderer* renderer
         e["targets"] = targets;
         if (const PassTiming* t = timingOf(renderer, p.type)) {
             e["gpuMilliseconds"] = t->milliseconds;
+            if (t->wallMilliseconds > 0.0) {
+                e["wallMilliseconds"] = t->wallMilliseconds;
+            }
         }
         if (std::string s = summaryOf(renderer, p.type); !s.empty()) {
             e["summary"] = s;

@@ -4,6 +4,8 @@
 #include "gpu/Uniforms.h"
 #include "hdr/EndHdrStage.h"
 
+#include <chrono>
+
 namespace ppfx::deferred {
 
 SceneRenderer::SceneRenderer(const Scene& scene, std::unique_ptr<RendererDef> def,
@@ -72,6 +74,7 @@ void SceneRenderer::renderFrame(const CameraState& camera, const runtime::FrameT
     glClear(GL_COLOR_BUFFER_BIT);
     FrameState frame{scene_, gpu_, camera, t, time, emptyVao_.get(), firstFrame_};
     timings_.clear();
+    std::vector<double> wall(passes_.size(), 0.0);
     bool captured = false;
     for (std::size_t i = 0; i < passes_.size(); ++i) {
         auto& [type, pass] = passes_[i];
@@ -81,12 +84,20 @@ void SceneRenderer::renderFrame(const CameraState& camera, const runtime::FrameT
                                1);
             captured = true;
         }
+        if (profiling_) {
+            glFinish();
+        }
+        const auto start = std::chrono::steady_clock::now();
         glBeginQuery(GL_TIME_ELAPSED, queries_[i].get());
         pass->render(frame);
         if (type == "GBuffer" && background_ != nullptr) {
             drawBackground(camera);
         }
         glEndQuery(GL_TIME_ELAPSED);
+        if (profiling_) {
+            glFinish();
+            wall[i] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        }
     }
     if (hdrCapture_ && !captured) {
         glCopyImageSubData(t.current().texture.get(), GL_TEXTURE_2D, 0, 0, 0, 0, hdrCapture_->texture.get(),
@@ -95,7 +106,7 @@ void SceneRenderer::renderFrame(const CameraState& camera, const runtime::FrameT
     for (std::size_t i = 0; i < passes_.size(); ++i) {
         GLuint64 ns = 0;
         glGetQueryObjectui64v(queries_[i].get(), GL_QUERY_RESULT, &ns);
-        timings_.push_back({passes_[i].first, static_cast<double>(ns) * 1e-6});
+        timings_.push_back({passes_[i].first, static_cast<double>(ns) * 1e-6, wall[i]});
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     firstFrame_ = false;

@@ -14,7 +14,8 @@ namespace ppfx::deferred {
 
 struct PassTiming {
     std::string type;
-    double milliseconds = 0.0; // GPU time (timer query), or -1 when the driver has no timer queries
+    double milliseconds = 0.0; // GPU time (timer query)
+    double wallMilliseconds = 0.0; // CPU wall time of the pass including the wait (profiling only, else 0)
 };
 
 class SceneRenderer {
@@ -31,6 +32,10 @@ public:
     SceneRenderer& operator=(const SceneRenderer&) = delete;
 
     void renderFrame(const CameraState& camera, const runtime::FrameTime& time);
+    // Profiling waits for the GPU before and after every pass, so each pass's time is its own: deferred
+    // renderers such as llvmpipe otherwise run a pass's work at the next flush and the timer queries charge
+    // it to a later pass. Costs the overlap between passes; off by default.
+    void setProfiling(bool on) { profiling_ = on; }
 
     [[nodiscard]] const RenderPlan& plan() const { return plan_; }
     [[nodiscard]] const RenderTarget& image() const;    // the result of the last frame
@@ -62,6 +67,7 @@ private:
     bool captureHdr_ = false;
     bool displayEncoded_ = false;
     bool firstFrame_ = true;
+    bool profiling_ = false;
 };
 
 // The camera a render uses: the scene's camera `index` (-1: the first, or the default framing when the

@@ -217,6 +217,7 @@ int runRender(const RenderOptions& o, const CommonOptions& common) {
     if (!sr) {
         return fail(kExitErrors);
     }
+    sr->setProfiling(o.explain); // per-pass times that belong to their pass
     const image::Encoding imageEncoding =
         sr->displayEncoded() ? image::Encoding::Srgb : image::Encoding::Linear;
     std::unique_ptr<runtime::ChainInstance> inst;
