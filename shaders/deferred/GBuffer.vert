@@ -1,5 +1,5 @@
 // The GBuffer pass's vertex stage: view-space position, normal and tangent frame; the tangent-space eye
-// vector for parallax mapping. NORMAL_SCALE flips the normal for the second draw of two-sided materials.
+// vector for parallax mapping. uNormalScale -1 flips the tangent frame for the back faces of two-sided materials.
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec2 aUv;
@@ -21,9 +21,11 @@ void main() {
     vViewPosition = p.xyz;
     vNormal = uNormalMatrix * aNormal * uNormalScale;
     vec3 t = mat3(uWorldView) * aTangent.xyz;
-    vTangent = t;
+    // The back faces of two-sided materials flip the whole tangent frame, not only the normal (glTF: their
+    // normals are reversed), so a normal map gives the negated front normal there.
+    vTangent = t * uNormalScale;
     // glTF: bitangent = cross(normal, tangent) * w, in the mesh's handedness.
-    vBitangent = cross(normalize(uNormalMatrix * aNormal), t) * aTangent.w;
+    vBitangent = cross(normalize(uNormalMatrix * aNormal), t) * aTangent.w * uNormalScale;
     vUv = aUv;
     gl_Position = uProjection * p;
 }
