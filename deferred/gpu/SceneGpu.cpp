@@ -73,7 +73,12 @@ void applySampler(GLuint tex, const TextureSampler& s) {
     glTextureParameteri(tex, GL_TEXTURE_MAG_FILTER, s.magFilter);
     glTextureParameteri(tex, GL_TEXTURE_WRAP_S, s.wrapS);
     glTextureParameteri(tex, GL_TEXTURE_WRAP_T, s.wrapT);
-    glTextureParameterf(tex, GL_TEXTURE_MAX_ANISOTROPY, 8.0f); // the original's Anisotropic x8
+    // The original's Anisotropic x8, for filtered mipmapped textures only: a sampler asking for nearest
+    // texels must get them (llvmpipe filters linearly under anisotropy whatever the minification filter
+    // says).
+    if (s.minFilter == GL_LINEAR_MIPMAP_LINEAR || s.minFilter == GL_LINEAR_MIPMAP_NEAREST) {
+        glTextureParameterf(tex, GL_TEXTURE_MAX_ANISOTROPY, 8.0f);
+    }
 }
 
 // Rows top-down in the image, texture rows bottom-up: glTF's uv (0,0) is the image's top-left, so the

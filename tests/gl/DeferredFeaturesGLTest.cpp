@@ -435,6 +435,44 @@ TEST(DeferredFeatures, SpotConeIsZeroOutsideFullInsideAndSmoothstepBetween) {
 
 // ---- emissive ----
 
+// ---- projective lights ----
+
+// A projected slide: its left half red, its right half green (sRGB 255 = linear 1); the light's colour is
+// multiplied by the texel its frustum (spot) or its lat-long directions (point) map to the surface point.
+TEST(DeferredFeatures, ProjectiveSpotAndPointLightsColourTheSurfaceByTheirTexture) {
+    const deferred::SceneMaterial m = pbrMaterial({0.8f, 0.8f, 0.8f}, 0.0f, 1.0f);
+    std::vector<deferred::SceneTexture> tex = {rgba8Texture(
+        16, 1, true, [](int x, int) { return x < 8 ? glm::vec4(1, 0, 0, 1) : glm::vec4(0, 1, 0, 1); })};
+    for (deferred::LightType type : {deferred::LightType::Spot, deferred::LightType::Point}) {
+        deferred::SceneLight l;
+        l.type = type;
+        l.intensity = 10.0f;
+        l.innerConeAngle = 0.7f;
+        l.outerConeAngle = 0.78f;
+        l.position = {0.0f, 0.0f, 5.0f};
+        l.direction = {0.0f, 0.0f, -1.0f};
+        l.world = glm::translate(glm::mat4(1.0f), l.position);
+        l.projectiveTexture = {0, true, 1.0f};
+        const Scene scene = oneQuad(quadGeometry({0, 0, 0}, {10, 0, 0}, {0, 10, 0}), m, tex, {l});
+        auto run = renderScene(scene, srText("<Pass Type=\"GBuffer\"/><Pass Type=\"Lighting\"/>"), kSize,
+                               kSize, topCamera());
+        ASSERT_TRUE(run);
+        const char* name = type == deferred::LightType::Spot ? "spot" : "point";
+        // Two pixels mirrored about the light's axis, at world x = -+1.55. Spot: u = 0.5 -+ 1.55 / (2 * 5
+        // tan(0.78)) = 0.34 / 0.66 (texels 5.5 and 10.5 of 16: red, green). Point: the lat-long u = 0.5 +
+        // atan(x, -z) / 2pi = 0.452 / 0.548 (texels 7.2 and 8.8: red, green, even filtered).
+        const reference::Rgba& left = run->image.at(15, kSize / 2);
+        const reference::Rgba& right = run->image.at(kSize - 1 - 15, kSize / 2);
+        EXPECT_GT(left[0], 0.05) << name;
+        EXPECT_EQ(left[1], 0.0) << name;
+        EXPECT_GT(right[1], 0.05) << name;
+        EXPECT_EQ(right[0], 0.0) << name;
+        EXPECT_EQ(left[2], 0.0) << name;
+        // The same distance from the light: the texture changes only the colour, not the amount.
+        EXPECT_NEAR(left[0], right[1], 1e-5 * left[0]) << name;
+    }
+}
+
 TEST(DeferredFeatures, EmissiveColourAndGlowLandInRT3AndAmbientShowsThem) {
     deferred::SceneMaterial m = pbrMaterial({0.5f, 0.5f, 0.5f}, 0.0f, 0.5f);
     m.emissiveColour = {2.0f, 1.0f, 0.5f};
