@@ -86,7 +86,8 @@ public:
         const SceneLight* light;
         const gpu::Program* program;
     };
-    explicit LightingPass(std::vector<LightDraw> draws) : draws_(std::move(draws)) {}
+    LightingPass(std::vector<LightDraw> draws, bool gammaCorrection)
+        : draws_(std::move(draws)), gammaCorrection_(gammaCorrection) {}
 
     void render(FrameState& f) override {
         f.targets.current().bindForDrawing();
@@ -120,7 +121,10 @@ public:
                 setUniform(p, "uViewToLight", lightFromView);
             }
             if (l.projectiveTexture.present()) {
-                bindTexture(p, "uProjectiveMap", 3, f.gpu.texture(l.projectiveTexture));
+                // sRGB-decoded as the seed says, unless NoGammaCorrection: then the texels as stored.
+                TextureSlot slot = l.projectiveTexture;
+                slot.srgb = slot.srgb && gammaCorrection_;
+                bindTexture(p, "uProjectiveMap", 3, f.gpu.texture(slot));
             }
             drawFullscreen(f);
         }
@@ -130,6 +134,7 @@ public:
 
 private:
     std::vector<LightDraw> draws_;
+    bool gammaCorrection_;
 };
 
 std::unique_ptr<DeferredPass> create(PassSetup& s) {
@@ -145,7 +150,7 @@ std::unique_ptr<DeferredPass> create(PassSetup& s) {
         }
         draws.push_back({&l, p});
     }
-    return std::make_unique<LightingPass>(std::move(draws));
+    return std::make_unique<LightingPass>(std::move(draws), !s.def.hasFlag("NoGammaCorrection"));
 }
 
 } // namespace
