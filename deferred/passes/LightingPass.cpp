@@ -1,10 +1,13 @@
 // Lighting: one additive fullscreen draw per light that can contribute (reference §4.9), with the variant of
-// its type. Left out when the scene has no such light.
+// its type, scissored to the screen rectangle of the light's range. Left out when the scene has no such
+// light.
 #include "gpu/Uniforms.h"
 #include "passes/PassRegistry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
+#include <optional>
 #include <set>
 
 namespace ppfx::deferred {
@@ -80,6 +83,41 @@ void plan(const PlanContext& ctx, PassPlan& p) {
     }
 }
 
+struct Rect {
+    int x0, y0, x1, y1; // pixels, [x0, x1) x [y0, y1)
+    [[nodiscard]] bool empty() const { return x1 <= x0 || y1 <= y0; }
+};
+
+// The pixels a point or spot light with a range can reach (the original's per-light scissor): the screen
+// rectangle of its range sphere's view-space bounding box. nullopt means the whole image (directional lights,
+// unlimited range, or a box reaching behind the near plane, where the projection folds over).
+std::optional<Rect> lightRect(const SceneLight& l, const CameraState& cam, int width, int height) {
+    if (l.type == LightType::Directional || !(l.range > 0.0f)) {
+        return std::nullopt;
+    }
+    const glm::vec3 c = glm::vec3(cam.view * glm::vec4(l.position, 1.0f));
+    const float r = l.range;
+    if (c.z + r > -cam.zNear) {
+        return std::nullopt;
+    }
+    glm::vec2 lo(1e30f);
+    glm::vec2 hi(-1e30f);
+    for (int k = 0; k < 8; ++k) {
+        const glm::vec3 p = c + glm::vec3((k & 1) ? r : -r, (k & 2) ? r : -r, (k & 4) ? r : -r);
+        const glm::vec4 clip = cam.projection * glm::vec4(p, 1.0f);
+        const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+        lo = glm::min(lo, ndc);
+        hi = glm::max(hi, ndc);
+    }
+    // One pixel of margin for the rasteriser's rounding; clamped to the image.
+    Rect rect;
+    rect.x0 = std::max(0, static_cast<int>(std::floor((lo.x * 0.5f + 0.5f) * width)) - 1);
+    rect.y0 = std::max(0, static_cast<int>(std::floor((lo.y * 0.5f + 0.5f) * height)) - 1);
+    rect.x1 = std::min(width, static_cast<int>(std::ceil((hi.x * 0.5f + 0.5f) * width)) + 1);
+    rect.y1 = std::min(height, static_cast<int>(std::ceil((hi.y * 0.5f + 0.5f) * height)) + 1);
+    return rect;
+}
+
 class LightingPass final : public DeferredPass {
 public:
     struct LightDraw {
@@ -126,7 +164,16 @@ public:
                 slot.srgb = slot.srgb && gammaCorrection_;
                 bindTexture(p, "uProjectiveMap", 3, f.gpu.texture(slot));
             }
+            const std::optional<Rect> r = lightRect(l, f.camera, f.targets.width(), f.targets.height());
+            if (r && r->empty()) {
+                continue; // the light's range is off screen
+            }
+            if (r) {
+                glEnable(GL_SCISSOR_TEST);
+                glScissor(r->x0, r->y0, r->x1 - r->x0, r->y1 - r->y0);
+            }
             drawFullscreen(f);
+            glDisable(GL_SCISSOR_TEST);
         }
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         glDisable(GL_BLEND);
