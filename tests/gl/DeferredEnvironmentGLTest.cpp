@@ -67,5 +67,44 @@ TEST(DeferredEnvironment, AMirrorReflectsTheEnvironmentThroughTheCubeMap) {
     EXPECT_NEAR(p[2], 0.25, 0.01);
 }
 
+TEST(DeferredEnvironment, ASphereMapReflectsByTheSeedsFormula) {
+    // A 3x3 sphere map (extras.ReflectionMap), nearest: its centre texel blue, the rest red. A quad facing
+    // the orthographic camera reflects straight back (+Z), which the sphere-map formula puts at the map's
+    // centre: m = 2 sqrt(x^2 + y^2 + (z + 1)^2) = 4, uv = (x / m + 1/2, 1 - (y / m + 1/2)) = (1/2, 1/2).
+    // Without an index of refraction the reflectivity is 1: the albedo is the reflection.
+    Scene::Parts parts;
+    deferred::SceneTexture t;
+    t.name = "sphere map";
+    t.image = image::Image::allocate(3, 3, 4, image::PixelType::U8, image::Encoding::Srgb);
+    for (int y = 0; y < 3; ++y) {
+        for (int x = 0; x < 3; ++x) {
+            const bool centre = x == 1 && y == 1;
+            t.image.store(x, y, 0, centre ? 0.0f : 1.0f);
+            t.image.store(x, y, 1, 0.0f);
+            t.image.store(x, y, 2, centre ? 1.0f : 0.0f);
+            t.image.store(x, y, 3, 1.0f);
+        }
+    }
+    t.sampler.minFilter = 0x2600; // GL_NEAREST
+    t.sampler.magFilter = 0x2600;
+    t.usedAsColour = true;
+    parts.textures.push_back(t);
+    deferred::SceneMaterial m = pbrMaterial({0.3f, 0.3f, 0.3f}, 0.0f, 0.5f);
+    m.reflectionMap = {0, true, 1.0f};
+    parts.materials.push_back(m);
+    parts.instances.push_back(instanceOf(quadGeometry({0, 0, 0}, {2, 0, 0}, {0, 2, 0}), 0));
+    const Scene scene(std::move(parts));
+    auto run = renderScene(scene, srText("<Pass Type=\"GBuffer\"/>"), 16, 16,
+                           orthoCameraDown({0, 0, 5}, 1.0f, 0.1f, 10.0f), 1, 25.0, {"Albedo"});
+    ASSERT_TRUE(run);
+    const reference::RefImage albedo = readGBuffer(*run->renderer, 0);
+    for (int j = 0; j < 16; ++j) {
+        for (int i = 0; i < 16; ++i) {
+            ASSERT_EQ(albedo.at(i, j)[0], 0.0) << i << "," << j;
+            ASSERT_EQ(albedo.at(i, j)[2], 1.0) << i << "," << j;
+        }
+    }
+}
+
 } // namespace
 } // namespace ppfx::test
