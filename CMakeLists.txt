@@ -23,6 +23,7 @@ endif()
 add_subdirectory(pp)
 add_subdirectory(effects)
 add_subdirectory(deferred)
+add_subdirectory(viewer)
 
 if(PPFX_BUILD_TESTS)
   enable_testing()

@@ -10,7 +10,7 @@ packages=(
   libpugixml-dev libcli11-dev libfmt-dev
   libfreetype-dev fonts-dejavu-core libtinygltf-dev assimp-testmodels
   googletest libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth
+  libglfw3-dev libimgui-dev xvfb xauth
 )
 
 missing=()

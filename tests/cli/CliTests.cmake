@@ -36,3 +36,8 @@ ppfx_add_cli_test_executable(ppfx_cli_gl_tests "cli;gl" CliGlTests.cpp EffectLib
 target_compile_definitions(ppfx_cli_gl_tests PRIVATE PPFX_MAKE_SCENES="$<TARGET_FILE:ppfx-make-scenes>")
 add_dependencies(ppfx_cli_gl_tests ppfx-make-scenes)
 ppfx_add_cli_test_executable(ppfx_cli_cpu_tests "cli;cpu" CliCpuTests.cpp)
+
+# The viewer under xvfb-run, in its scripted mode: labels "viewer;gl".
+ppfx_add_cli_test_executable(ppfx_viewer_tests "viewer;gl" ViewerTests.cpp)
+target_compile_definitions(ppfx_viewer_tests PRIVATE PPFX_VIEWER="$<TARGET_FILE:ppfx-view>")
+add_dependencies(ppfx_viewer_tests ppfx-view)

@@ -1,0 +1,164 @@
+// ppfx-view under xvfb-run, driven by its scripted mode: the screenshot equals `ppfx apply`'s output, a
+// material edited on disk shows in the next frames, a broken one keeps the last good image and shows its
+// diagnostic in the overlay, and the pixel probe reports the known values of known pixels (NaN flagged).
+#include "CliSupport.h"
+#include "image/ImageFile.h"
+
+#include <cmath>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace ppfx;
+using namespace ppfx::test;
+
+const char* kXvfbRun = "/usr/bin/xvfb-run";
+
+ProcessResult runViewer(const std::vector<std::string>& args, const fs::path& cwd = {}) {
+    std::vector<std::string> all = {"-a", PPFX_VIEWER};
+    all.insert(all.end(), args.begin(), args.end());
+    ProcessOptions po;
+    po.workingDirectory = cwd.string();
+    po.timeoutSeconds = 60.0;
+    return runProcess(kXvfbRun, all, po);
+}
+
+#define REQUIRE_XVFB()                                                                                       \
+    if (!fs::exists(kXvfbRun)) {                                                                             \
+        GTEST_SKIP() << kXvfbRun << " is absent (Debian package xvfb; cmake/setup-deps.sh installs it)";     \
+    }
+
+nlohmann::json readJson(const fs::path& p) {
+    std::ifstream in(p);
+    return nlohmann::json::parse(in, nullptr, false);
+}
+
+::testing::AssertionResult samePixels(const fs::path& a, const fs::path& b) {
+    const auto x = readTestImage(a);
+    const auto y = readTestImage(b);
+    if (!x || !y) {
+        return ::testing::AssertionFailure() << "unreadable";
+    }
+    if (x->width != y->width || x->height != y->height || x->channels != y->channels ||
+        x->pixels != y->pixels) {
+        return ::testing::AssertionFailure() << a << " and " << b << " differ";
+    }
+    return ::testing::AssertionSuccess();
+}
+
+TEST(ViewerTest, TheScreenshotEqualsTheCommandLinesOutput) {
+    REQUIRE_XVFB();
+    const fs::path dir = scratchDir("viewer-shot");
+    const std::string input = (testDataDir() / "sample.png").string();
+    struct Case {
+        std::string effect;
+        int frames;
+        std::string ext;
+        std::string input;
+    };
+    // An animated effect at frame 4 (so the clocks must agree), a float chain to EXR from the HDR sample.
+    for (const Case& c : {Case{"OldFilm.pp", 5, ".png", input},
+                          Case{"EndHDR.pp", 1, ".exr", (testDataDir() / "sample-hdr.exr").string()}}) {
+        const fs::path shot = dir / ("view-" + c.effect + c.ext);
+        const fs::path apply = dir / ("apply-" + c.effect + c.ext);
+        const std::vector<std::string> va = {c.input,        effect(c.effect).string(),
+                                             "--frames",     std::to_string(c.frames),
+                                             "--screenshot", shot.string()};
+        const ProcessResult v = runViewer(va);
+        ASSERT_EQ(v.exitCode, 0) << v.err;
+        const ProcessResult a = runPpfx({"apply", effect(c.effect).string(), "-i", c.input, "-o",
+                                         apply.string(), "--frame", std::to_string(c.frames - 1), "-q"});
+        ASSERT_EQ(a.exitCode, 0) << a.err;
+        EXPECT_TRUE(samePixels(shot, apply)) << c.effect;
+    }
+}
+
+TEST(ViewerTest, AnEditedMaterialShowsAndABrokenOneKeepsTheLastGoodImage) {
+    REQUIRE_XVFB();
+    const fs::path dir = scratchDir("viewer-reload");
+    writeFile(dir / "sh/tint.frag",
+              "#include \"common/postprocess.glsl\"\nuniform sampler2D SourceColor;\n"
+              "uniform vec3 Tint;\nvoid main() {\n"
+              "    fragColor = vec4(texture(SourceColor, vTexCoord).rgb * Tint, 1.0);\n}\n");
+    const std::string mat =
+        "<?xml version=\"1.0\"?>\n<Material Version=\"1\">\n  <Shader Fragment=\"sh/tint.frag\" />\n"
+        "  <Float3 Name=\"Tint\">TINT</Float3>\n</Material>\n";
+    auto material = [&](const std::string& tint) {
+        std::string m = mat;
+        m.replace(m.find("TINT"), 4, tint);
+        return m;
+    };
+    writeFile(dir / "tint.mat", material("1 0 0"));
+    writeFile(dir / "green.mat", material("0 1 0"));
+    writeFile(dir / "broken.mat", material("0 1"));
+    writeFile(dir / "c.pp",
+              "<?xml version=\"1.0\"?>\n<PostProcess Version=\"1\">\n"
+              "  <General TextureFormat=\"R8G8B8\" />\n  <Pass Material=\"tint.mat\" />\n</PostProcess>\n");
+    writeFile(dir / "s.txt", "frames 2\nprobe 3 2 red.json\ncopy green.mat tint.mat\nwait-reload\n"
+                             "probe 3 2 green.json\nstatus good.json\ncopy broken.mat tint.mat\nwait-reload\n"
+                             "status broken.json\nprobe 3 2 kept.json\n");
+    const std::string input = (testDataDir() / "sample.png").string();
+    const ProcessResult r = runViewer({input, "c.pp", "--script", "s.txt"}, dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json red = readJson(dir / "red.json");
+    const nlohmann::json green = readJson(dir / "green.json");
+    const nlohmann::json kept = readJson(dir / "kept.json");
+    const double in0 = red["input"][0].get<double>();
+    const double in1 = red["input"][1].get<double>();
+    EXPECT_GT(in0, 0.0);
+    EXPECT_EQ(red["output"][0].get<double>(), in0);
+    EXPECT_EQ(red["output"][1].get<double>(), 0.0);
+    EXPECT_EQ(green["output"][0].get<double>(), 0.0);
+    EXPECT_EQ(green["output"][1].get<double>(), in1);
+    EXPECT_EQ(kept["output"], green["output"]) << "the last good chain stays on screen";
+    const nlohmann::json good = readJson(dir / "good.json");
+    EXPECT_EQ(good["reloads"], 1);
+    EXPECT_EQ(good["overlay"], "");
+    const nlohmann::json broken = readJson(dir / "broken.json");
+    EXPECT_EQ(broken["failedReloads"], 1);
+    const std::string overlay = broken["overlay"].get<std::string>();
+    EXPECT_NE(overlay.find("tint.mat:4:"), std::string::npos) << overlay;
+    EXPECT_NE(overlay.find("error[PPM005]"), std::string::npos) << overlay;
+}
+
+TEST(ViewerTest, TheProbeReportsKnownValuesAndFlagsNaN) {
+    REQUIRE_XVFB();
+    const fs::path dir = scratchDir("viewer-probe");
+    const fs::path img = dir / "in.exr";
+    ASSERT_TRUE(
+        writeTestImage(img, 4, 3, 4, image::PixelType::F32, image::Encoding::Linear, [](int x, int y, int c) {
+            if (x == 2 && y == 1 && c == 1) {
+                return std::numeric_limits<float>::quiet_NaN();
+            }
+            return static_cast<float>(x) * 0.25f + static_cast<float>(y) * 0.125f +
+                   static_cast<float>(c) * 0.01f;
+        }));
+    writeFile(dir / "s.txt", "probe 1 2 a.json\nprobe 2 1 nan.json\n");
+    const ProcessResult r =
+        runViewer({img.string(), effect("Inverse.pp").string(), "--script", "s.txt"}, dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json a = readJson(dir / "a.json");
+    for (int c = 0; c < 4; ++c) {
+        EXPECT_NEAR(a["input"][c].get<double>(), 1 * 0.25 + 2 * 0.125 + c * 0.01, 1e-7) << c;
+    }
+    EXPECT_TRUE(a["inputFinite"].get<bool>());
+    const nlohmann::json n = readJson(dir / "nan.json");
+    EXPECT_FALSE(n["inputFinite"].get<bool>());
+    EXPECT_EQ(n["input"][1], "NaN");
+}
+
+TEST(ViewerTest, ABadScriptIsRefusedWithItsLine) {
+    REQUIRE_XVFB();
+    const fs::path dir = scratchDir("viewer-badscript");
+    writeFile(dir / "s.txt", "frames 1\nzoom 4\n");
+    const ProcessResult r = runViewer(
+        {(testDataDir() / "sample.png").string(), effect("Inverse.pp").string(), "--script", "s.txt"}, dir);
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("s.txt:2:1: error[PPR011]"), std::string::npos) << r.err;
+}
+
+} // namespace

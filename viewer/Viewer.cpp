@@ -1,0 +1,551 @@
+#include "viewer/Viewer.h"
+
+#include "classes/Builtins.h"
+#include "effects/DeferredClasses.h"
+#include "gpu/GlObject.h"
+#include "gpu/ImageTransfer.h"
+#include "gpu/Program.h"
+#include "image/ImageFile.h"
+#include "shader/ShaderSource.h"
+#include "viewer/ChainSession.h"
+#include "viewer/Script.h"
+
+#include <GLFW/glfw3.h>
+#include <algorithm>
+#include <array>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <glm/glm.hpp>
+#include <imgui.h>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+namespace ppfx::viewer {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kExitErrors = 1;
+constexpr int kExitNoGpu = 3;
+
+runtime::FrameTime frameTime(long long frame, double fps, std::uint64_t seed) {
+    runtime::FrameTime t;
+    t.frame = frame;
+    t.dt = 1.0 / fps;
+    t.time = static_cast<double>(frame) / fps; // as `ppfx apply --frame N`
+    t.seed = seed;
+    return t;
+}
+
+// The pixel values at one point of a texture, read back (one texel: cheap enough every frame).
+std::array<float, 4> texel(GLuint tex, int x, int y) {
+    std::array<float, 4> v{0, 0, 0, 0};
+    glGetTextureSubImage(tex, 0, x, y, 0, 1, 1, 1, GL_RGBA, GL_FLOAT, sizeof(v), v.data());
+    return v;
+}
+
+bool finiteAll(const std::array<float, 4>& v) {
+    return std::all_of(v.begin(), v.end(), [](float f) { return std::isfinite(f); });
+}
+
+class Viewer {
+public:
+    explicit Viewer(const ViewerOptions& o) : o_(o) {}
+    int run();
+
+private:
+    bool init();
+    void renderChain();
+    void drawView();
+    void drawUi();
+    bool screenshot(const std::string& path, Diagnostics& diags);
+    bool runScript(Diagnostics& diags);
+    void frame(); // one window frame: chain, view, UI, swap
+    void handleKeys();
+
+    const ViewerOptions& o_;
+    GLFWwindow* window_ = nullptr;
+    format::SearchPaths paths_;
+    runtime::Registries registries_;
+    std::vector<runtime::ParamOverride> overrides_;
+    std::unique_ptr<ChainSession> session_;
+    image::Image input_;
+    gpu::TextureHandle inputTex_;
+    GLuint output_ = 0;
+    std::optional<gpu::Program> view_;
+    gpu::VertexArrayHandle vao_;
+    long long frame_ = 0;
+    bool playing_ = false;
+    bool showHelp_ = false;
+    float zoom_ = 0.0f; // 0: fit
+    glm::vec2 pan_{0.0f};
+    float split_ = 0.0f; // fraction of the window; 0 = no split (output only)
+    double lastPoll_ = 0.0;
+    double renderMs_ = 0.0;
+    std::array<float, 4> probeIn_{}, probeOut_{};
+    int probeX_ = -1, probeY_ = -1;
+    std::map<int, bool> keys_;
+};
+
+bool Viewer::init() {
+    Diagnostics diags;
+    for (const std::string& d : o_.dataDirs) {
+        paths_.append(format::SearchPaths::forDataDir(d));
+    }
+    paths_.append(format::SearchPaths::defaults());
+    effects::registerBuiltins(registries_);
+    deferred::registerDeferredClasses(registries_);
+    for (const std::string& s : o_.sets) {
+        runtime::ParamOverride po;
+        std::string problem;
+        if (!runtime::parseOverride(s, po, problem)) {
+            diags.error("PPR007", SourceLocation{"--set", 0, 0}, problem);
+        }
+        overrides_.push_back(po);
+    }
+    std::optional<image::Image> img = image::readImage(o_.input, diags);
+    if (!img || diags.hasErrors()) {
+        std::cerr << formatDiagnostics(diags);
+        return false;
+    }
+    input_ = std::move(*img);
+    return true;
+}
+
+void Viewer::renderChain() {
+    runtime::ChainInstance* inst = session_->instance();
+    if (inst == nullptr) {
+        output_ = inputTex_.get();
+        return;
+    }
+    Diagnostics diags;
+    const auto t0 = std::chrono::steady_clock::now();
+    output_ = inst->render(inputTex_.get(), frameTime(frame_, o_.fps, o_.seed), diags);
+    glFinish();
+    renderMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (output_ == 0) {
+        output_ = inputTex_.get();
+    }
+}
+
+void Viewer::drawView() {
+    int w = 0;
+    int h = 0;
+    glfwGetFramebufferSize(window_, &w, &h);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, w, h);
+    glDisable(GL_BLEND);
+    const float fit = std::min(static_cast<float>(w) / input_.width, static_cast<float>(h) / input_.height);
+    const float zoom = zoom_ > 0.0f ? zoom_ : fit;
+    const glm::vec2 offset = glm::vec2(w - input_.width * zoom, h - input_.height * zoom) * 0.5f + pan_;
+    const gpu::Program& p = *view_;
+    glUseProgram(p.get());
+    auto uniform = [&](const char* n) { return glGetUniformLocation(p.get(), n); };
+    glBindTextureUnit(0, inputTex_.get());
+    glBindTextureUnit(1, output_);
+    glProgramUniform1i(p.get(), uniform("uBefore"), 0);
+    glProgramUniform1i(p.get(), uniform("uAfter"), 1);
+    const bool inLinear = input_.encoding == image::Encoding::Linear;
+    bool outLinear = inLinear;
+    if (runtime::ChainInstance* inst = session_->instance();
+        inst != nullptr && inst->plan().outputStep >= 0) {
+        const auto& st = inst->plan().steps[static_cast<std::size_t>(inst->plan().outputStep)];
+        outLinear = st.space == plan::Space::Linear;
+    }
+    glProgramUniform1i(p.get(), uniform("uBeforeLinear"), inLinear ? 1 : 0);
+    glProgramUniform1i(p.get(), uniform("uAfterLinear"), outLinear ? 1 : 0);
+    glProgramUniform1f(p.get(), uniform("uSplit"), split_ * static_cast<float>(w));
+    glProgramUniform1f(p.get(), uniform("uZoom"), zoom);
+    glProgramUniform2f(p.get(), uniform("uOffset"), offset.x, offset.y);
+    glProgramUniform2f(p.get(), uniform("uWindow"), static_cast<float>(w), static_cast<float>(h));
+    glBindVertexArray(vao_.get());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    // The probe: the image pixel under the cursor, top-left origin as in files.
+    double cx = 0.0;
+    double cy = 0.0;
+    glfwGetCursorPos(window_, &cx, &cy);
+    const float px = (static_cast<float>(cx) - offset.x) / zoom;
+    const float py = (static_cast<float>(h - cy) - offset.y) / zoom;
+    if (px >= 0.0f && py >= 0.0f && px < input_.width && py < input_.height) {
+        probeX_ = static_cast<int>(px);
+        probeY_ = input_.height - 1 - static_cast<int>(py);
+        probeIn_ = texel(inputTex_.get(), static_cast<int>(px), static_cast<int>(py));
+        probeOut_ = texel(output_, static_cast<int>(px), static_cast<int>(py));
+    } else {
+        probeX_ = probeY_ = -1;
+    }
+}
+
+void Viewer::drawUi() {
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    runtime::ChainInstance* inst = session_->instance();
+    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(360, 420), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Chain");
+    ImGui::Text("%s", o_.input.c_str());
+    ImGui::Text("frame %lld (t = %.3f s), render %.2f ms", frame_, static_cast<double>(frame_) / o_.fps,
+                renderMs_);
+    if (ImGui::Button(playing_ ? "Pause" : "Play")) {
+        playing_ = !playing_;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Step")) {
+        ++frame_;
+    }
+    int f = static_cast<int>(frame_);
+    if (ImGui::SliderInt("frame", &f, 0, 1000)) {
+        frame_ = f;
+    }
+    ImGui::SliderFloat("split", &split_, 0.0f, 1.0f);
+    if (inst != nullptr) {
+        runtime::LoadedChain& chain = inst->chain();
+        for (const plan::Step& st : inst->plan().steps) {
+            if (st.kind != plan::StepKind::Pass) {
+                continue;
+            }
+            runtime::LoadedPass& lp = chain.passes[static_cast<std::size_t>(st.pass)];
+            const std::string header = std::to_string(st.pass) + " " + lp.name() + "  " +
+                                       std::to_string(st.width) + "x" + std::to_string(st.height) + " " +
+                                       format::textureFormatName(st.format);
+            if (!ImGui::CollapsingHeader(header.c_str())) {
+                continue;
+            }
+            ImGui::PushID(st.pass);
+            for (const auto& [name, value] : lp.params.all()) {
+                const int n = format::componentCount(value.type);
+                if (value.type == format::ParamType::Texture || n > 4 || format::isIntegerType(value.type)) {
+                    continue;
+                }
+                float v[4] = {0, 0, 0, 0};
+                for (int k = 0; k < n; ++k) {
+                    v[k] = static_cast<float>(value.values[static_cast<std::size_t>(k)]);
+                }
+                if (ImGui::DragScalarN(name.c_str(), ImGuiDataType_Float, v, n, 0.01f)) {
+                    lp.params.setFloats(name, std::vector<double>(v, v + n));
+                }
+            }
+            ImGui::PopID();
+        }
+    }
+    ImGui::End();
+    if (probeX_ >= 0) {
+        ImGui::Begin("Probe");
+        ImGui::Text("pixel %d, %d", probeX_, probeY_);
+        ImGui::Text("in  %.6g %.6g %.6g %.6g%s", probeIn_[0], probeIn_[1], probeIn_[2], probeIn_[3],
+                    finiteAll(probeIn_) ? "" : "  NaN/Inf!");
+        ImGui::Text("out %.6g %.6g %.6g %.6g%s", probeOut_[0], probeOut_[1], probeOut_[2], probeOut_[3],
+                    finiteAll(probeOut_) ? "" : "  NaN/Inf!");
+        ImGui::End();
+    }
+    if (!session_->errors().empty()) {
+        // The broken file's diagnostics; the picture is still the last good chain's.
+        ImGui::SetNextWindowPos(ImVec2(8, 440), ImGuiCond_Always);
+        ImGui::SetNextWindowBgAlpha(0.85f);
+        ImGui::Begin("Errors (showing the last good chain)", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+        ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "%s", session_->errors().c_str());
+        ImGui::End();
+    }
+    if (showHelp_) {
+        ImGui::Begin("Keys", &showHelp_, ImGuiWindowFlags_AlwaysAutoResize);
+        ImGui::TextUnformatted("F1 this help\nSpace play/pause\nRight step one frame\nLeft back one frame\n"
+                               "+/- zoom (nearest texels when magnified)\n0 fit\narrows with Shift: pan\n"
+                               "S toggle the before/after split\nEsc quit");
+        ImGui::End();
+    }
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+void Viewer::handleKeys() {
+    ImGuiIO& io = ImGui::GetIO();
+    if (io.WantCaptureKeyboard) {
+        return;
+    }
+    // Edges of GLFW key states (ImGui 1.86 names only its navigation keys).
+    auto pressed = [&](int key) {
+        const bool down = glfwGetKey(window_, key) == GLFW_PRESS;
+        bool& was = keys_[key];
+        const bool edge = down && !was;
+        was = down;
+        return edge;
+    };
+    const bool shift = glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+                       glfwGetKey(window_, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+    if (pressed(GLFW_KEY_F1)) {
+        showHelp_ = !showHelp_;
+    }
+    if (pressed(GLFW_KEY_SPACE)) {
+        playing_ = !playing_;
+    }
+    if (pressed(GLFW_KEY_RIGHT)) {
+        if (shift) {
+            pan_.x -= 32.0f;
+        } else {
+            ++frame_;
+        }
+    }
+    if (pressed(GLFW_KEY_LEFT)) {
+        if (shift) {
+            pan_.x += 32.0f;
+        } else {
+            frame_ = std::max(0LL, frame_ - 1);
+        }
+    }
+    if (pressed(GLFW_KEY_UP) && shift) {
+        pan_.y -= 32.0f;
+    }
+    if (pressed(GLFW_KEY_DOWN) && shift) {
+        pan_.y += 32.0f;
+    }
+    int w = 0;
+    int h = 0;
+    glfwGetFramebufferSize(window_, &w, &h);
+    const float fit = std::min(static_cast<float>(w) / input_.width, static_cast<float>(h) / input_.height);
+    if (pressed(GLFW_KEY_EQUAL) || pressed(GLFW_KEY_KP_ADD)) {
+        zoom_ = (zoom_ > 0.0f ? zoom_ : fit) * 2.0f;
+    }
+    if (pressed(GLFW_KEY_MINUS) || pressed(GLFW_KEY_KP_SUBTRACT)) {
+        zoom_ = (zoom_ > 0.0f ? zoom_ : fit) * 0.5f;
+    }
+    if (pressed(GLFW_KEY_0)) {
+        zoom_ = 0.0f;
+        pan_ = glm::vec2(0.0f);
+    }
+    if (pressed(GLFW_KEY_S)) {
+        split_ = split_ > 0.0f ? 0.0f : 0.5f;
+    }
+    if (pressed(GLFW_KEY_ESCAPE)) {
+        glfwSetWindowShouldClose(window_, 1);
+    }
+}
+
+void Viewer::frame() {
+    glfwPollEvents();
+    const double now = glfwGetTime();
+    if (now - lastPoll_ > 0.2) { // five polls a second: an edit shows within a quarter second
+        lastPoll_ = now;
+        session_->reloadIfChanged();
+    }
+    renderChain();
+    drawView();
+    drawUi();
+    handleKeys();
+    glfwSwapBuffers(window_);
+}
+
+// The chain's output as `ppfx apply --frame N` writes it: a separate instance planned for the file's type and
+// encoding, so the screenshot is the same computation as the command line's, not a capture of the window.
+bool Viewer::screenshot(const std::string& path, Diagnostics& diags) {
+    if (!image::isSupportedExtension(path)) {
+        diags.error("PPI005", SourceLocation{path, 0, 0},
+                    "unsupported screenshot file type (use .png, .jpg, .exr, .hdr, .tif)");
+        return false;
+    }
+    std::optional<runtime::LoadedChain> chain =
+        runtime::loadChains(session_->chainFiles(), paths_, registries_, overrides_, diags);
+    if (!chain) {
+        return false;
+    }
+    const image::PixelType outType = image::defaultOutputType(path, input_.type);
+    plan::PlanOptions po;
+    po.outputType = outType;
+    const image::Encoding fileEnc = image::fileEncoding(outType);
+    po.outputSpace = fileEnc == image::Encoding::Srgb ? plan::Space::Srgb : plan::Space::Linear;
+    const bool inputAlpha = input_.channels == 2 || input_.channels == 4;
+    const bool chainAlpha = chain->passes.empty() || format::hasAlpha(chain->passes.back().format);
+    const int channels = inputAlpha && chainAlpha && image::fileSupportsAlpha(path) ? 4 : 3;
+    std::unique_ptr<runtime::ChainInstance> inst =
+        runtime::ChainInstance::create(std::move(*chain), registries_, paths_, o_.seed, diags);
+    if (!inst || !inst->prepare(input_.width, input_.height, input_.encoding, po, diags)) {
+        return false;
+    }
+    std::optional<image::Image> out =
+        inst->run(inputTex_.get(), frameTime(frame_, o_.fps, o_.seed), channels, outType, fileEnc, diags);
+    if (!out) {
+        return false;
+    }
+    image::WriteOptions wo;
+    wo.type = outType;
+    return image::writeImageAtomic(*out, path, diags, wo);
+}
+
+bool Viewer::runScript(Diagnostics& diags) {
+    std::optional<std::vector<ScriptCommand>> script = readScript(o_.script, diags);
+    if (!script) {
+        return false;
+    }
+    for (const ScriptCommand& c : *script) {
+        const SourceLocation where{o_.script, c.line, 1};
+        if (c.verb == "frames") {
+            const int n = std::max(0, std::atoi(c.args[0].c_str()));
+            for (int i = 0; i < n; ++i) {
+                ++frame_;
+                frame();
+            }
+        } else if (c.verb == "screenshot") {
+            if (!screenshot(c.args[0], diags)) {
+                return false;
+            }
+        } else if (c.verb == "copy") {
+            std::error_code ec;
+            fs::copy_file(c.args[0], c.args[1], fs::copy_options::overwrite_existing, ec);
+            if (ec) {
+                diags.error("PPR011", where, "copy failed: " + ec.message());
+                return false;
+            }
+        } else if (c.verb == "wait-reload") {
+            const double limit = c.args.empty() ? 2.0 : std::atof(c.args[0].c_str());
+            const int before = session_->reloads();
+            const double start = glfwGetTime();
+            while (session_->reloads() == before && glfwGetTime() - start < limit) {
+                frame();
+                std::this_thread::sleep_for(std::chrono::milliseconds(10));
+            }
+            frame();
+        } else if (c.verb == "status") {
+            nlohmann::json j{{"frame", frame_},
+                             {"reloads", session_->reloads()},
+                             {"failedReloads", session_->failedReloads()},
+                             {"overlay", session_->errors()},
+                             {"watched", session_->watchedFiles()}};
+            std::ofstream(c.args[0]) << j.dump(2) << "\n";
+        } else if (c.verb == "probe") {
+            const int x = std::atoi(c.args[0].c_str());
+            const int y = std::atoi(c.args[1].c_str());
+            if (x < 0 || y < 0 || x >= input_.width || y >= input_.height) {
+                diags.error("PPR011", where, "probe position outside the image");
+                return false;
+            }
+            const int gy = input_.height - 1 - y; // textures are bottom-up
+            const auto in = texel(inputTex_.get(), x, gy);
+            const auto out = texel(output_, x, gy);
+            auto values = [](const std::array<float, 4>& v) {
+                nlohmann::json a = nlohmann::json::array();
+                for (float f : v) {
+                    a.push_back(std::isfinite(f)
+                                    ? nlohmann::json(f)
+                                    : nlohmann::json(std::isnan(f) ? "NaN" : (f > 0 ? "Inf" : "-Inf")));
+                }
+                return a;
+            };
+            nlohmann::json j{{"x", x},
+                             {"y", y},
+                             {"input", values(in)},
+                             {"output", values(out)},
+                             {"inputFinite", finiteAll(in)},
+                             {"outputFinite", finiteAll(out)}};
+            std::ofstream(c.args[2]) << j.dump(2) << "\n";
+        } else if (c.verb == "set") {
+            runtime::ParamOverride po;
+            std::string problem;
+            if (!runtime::parseOverride(c.args[0], po, problem) || session_->instance() == nullptr ||
+                !runtime::applyOverride(session_->instance()->chain(), po, diags)) {
+                diags.error("PPR011", where, problem.empty() ? "the override did not apply" : problem);
+                return false;
+            }
+            frame();
+        } else if (c.verb == "quit") {
+            break;
+        }
+    }
+    return true;
+}
+
+int Viewer::run() {
+    if (!init()) {
+        return kExitErrors;
+    }
+    if (glfwInit() == 0) {
+        std::cerr << "ppfx-view: error[PPG001]: cannot open a window (no display? run under xvfb-run)\n";
+        return kExitNoGpu;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    const bool scripted = !o_.script.empty() || !o_.screenshot.empty();
+    window_ = glfwCreateWindow(o_.windowWidth, o_.windowHeight, ("ppfx-view " + o_.input).c_str(), nullptr,
+                               nullptr);
+    if (window_ == nullptr) {
+        std::cerr << "ppfx-view: error[PPG002]: no OpenGL 4.5 core window\n";
+        glfwTerminate();
+        return kExitNoGpu;
+    }
+    glfwMakeContextCurrent(window_);
+    glfwSwapInterval(scripted ? 0 : 1);
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr; // no imgui.ini files left in the user's folder
+    ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    ImGui_ImplOpenGL3_Init("#version 450");
+    int rc = 0;
+    {
+        Diagnostics diags;
+        auto vs =
+            shader::preprocessShader(*format::resolveFile("common/fullscreen.vert", "", paths_.shaderRoots),
+                                     shader::Stage::Vertex, {}, paths_, diags);
+        auto fsrc = shader::preprocessShader(*format::resolveFile("viewer/view.frag", "", paths_.shaderRoots),
+                                             shader::Stage::Fragment, {}, paths_, diags);
+        if (vs && fsrc) {
+            view_ = gpu::Program::build(*vs, *fsrc, diags);
+        }
+        vao_ = gpu::createVertexArray();
+        inputTex_ = gpu::uploadImage(input_);
+        session_ = std::make_unique<ChainSession>(o_.chains, overrides_, paths_, registries_, o_.seed);
+        const bool built = session_->build(input_.width, input_.height, input_.encoding);
+        if (!view_ || (scripted && !built)) {
+            std::cerr << formatDiagnostics(diags) << session_->errors();
+            rc = kExitErrors;
+        } else if (!o_.script.empty()) {
+            frame();
+            if (!runScript(diags)) {
+                rc = kExitErrors;
+            }
+            std::cerr << formatDiagnostics(diags);
+        } else if (!o_.screenshot.empty()) {
+            frame(); // frame 0
+            for (int i = 1; i < o_.frames; ++i) {
+                ++frame_;
+                frame();
+            }
+            if (!screenshot(o_.screenshot, diags)) {
+                rc = kExitErrors;
+            }
+            std::cerr << formatDiagnostics(diags);
+        } else {
+            while (glfwWindowShouldClose(window_) == 0) {
+                frame();
+                if (playing_) {
+                    ++frame_;
+                }
+            }
+        }
+        session_.reset();
+        inputTex_.reset();
+        view_.reset();
+        vao_.reset();
+    }
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+    return rc;
+}
+
+} // namespace
+
+int runViewer(const ViewerOptions& options) {
+    Viewer v(options);
+    return v.run();
+}
+
+} // namespace ppfx::viewer

@@ -1,0 +1,29 @@
+// ppfx-view IMAGE CHAIN.pp [CHAIN.pp ...]: the viewer (docs/viewer.md).
+#include "viewer/Viewer.h"
+
+#include <CLI/CLI.hpp>
+
+int main(int argc, char** argv) {
+    CLI::App app{"ppfx-view: look at an image through .pp chains, live", "ppfx-view"};
+    ppfx::viewer::ViewerOptions o;
+    app.add_option("input", o.input, "image (PNG, JPEG, EXR, HDR, TIFF)")->required();
+    app.add_option("chains", o.chains, "chain files, applied one after another");
+    app.add_option("--set", o.sets, "override a parameter, as in ppfx apply");
+    app.add_option("--data-dir", o.dataDirs, "extra data folder holding materials/ and shaders/");
+    app.add_option("--screenshot", o.screenshot,
+                   "write the chain's output (as ppfx apply --frame FRAMES-1) and exit");
+    app.add_option("--frames", o.frames, "frames to render before the screenshot (default 1)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--fps", o.fps, "frames per second of the clock (default 25)")->check(CLI::PositiveNumber);
+    app.add_option("--seed", o.seed, "seed of procedural textures (default 0)");
+    app.add_option("--script", o.script,
+                   "run a script of commands (screenshot, copy, wait-reload, status, probe) and exit");
+    app.add_option("--window", o.windowWidth, "window width (default 1280)")->check(CLI::PositiveNumber);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int rc = app.exit(e);
+        return rc == 0 ? 0 : 2;
+    }
+    return ppfx::viewer::runViewer(o);
+}
