@@ -21,7 +21,7 @@ std::string slurp(const std::filesystem::path& p) {
 std::set<std::string> codesInSources() {
     std::set<std::string> codes;
     const std::regex re("\"(PP[A-Z][0-9]{3})\"");
-    for (const char* root : {"pp", "effects", "deferred"}) {
+    for (const char* root : {"pp", "effects", "deferred", "viewer"}) {
         for (const auto& e : std::filesystem::recursive_directory_iterator(sourceDir() / root)) {
             const auto ext = e.path().extension();
             if (ext != ".cpp" && ext != ".h") {
