@@ -17,6 +17,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <glm/glm.hpp>
@@ -92,6 +93,7 @@ private:
     std::array<float, 4> probeIn_{}, probeOut_{};
     int probeX_ = -1, probeY_ = -1;
     std::map<int, bool> keys_;
+    bool dragging_ = false;
 };
 
 bool Viewer::init() {
@@ -126,6 +128,7 @@ void Viewer::renderChain() {
         return;
     }
     Diagnostics diags;
+    inst->setProfiling(true); // per-pass times for the panel
     const auto t0 = std::chrono::steady_clock::now();
     output_ = inst->render(inputTex_.get(), frameTime(frame_, o_.fps, o_.seed), diags);
     glFinish();
@@ -144,6 +147,18 @@ void Viewer::drawView() {
     glDisable(GL_BLEND);
     const float fit = std::min(static_cast<float>(w) / input_.width, static_cast<float>(h) / input_.height);
     const float zoom = zoom_ > 0.0f ? zoom_ : fit;
+    // The divider follows the mouse while the left button holds it (grabbed within 6 pixels).
+    double mx = 0.0;
+    double my = 0.0;
+    glfwGetCursorPos(window_, &mx, &my);
+    const bool button = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    const bool overUi = ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantCaptureMouse;
+    if (button && !overUi && split_ > 0.0f && (dragging_ || std::abs(mx - split_ * w) < 6.0)) {
+        dragging_ = true;
+        split_ = std::clamp(static_cast<float>(mx) / static_cast<float>(w), 0.001f, 1.0f);
+    } else if (!button) {
+        dragging_ = false;
+    }
     const glm::vec2 offset = glm::vec2(w - input_.width * zoom, h - input_.height * zoom) * 0.5f + pan_;
     const gpu::Program& p = *view_;
     glUseProgram(p.get());
@@ -213,9 +228,14 @@ void Viewer::drawUi() {
                 continue;
             }
             runtime::LoadedPass& lp = chain.passes[static_cast<std::size_t>(st.pass)];
+            const std::size_t si = static_cast<std::size_t>(&st - inst->plan().steps.data());
+            const double ms = si < inst->stepMilliseconds().size() ? inst->stepMilliseconds()[si] : 0.0;
+            char timing[32];
+            std::snprintf(timing, sizeof timing, "  %.2f ms", ms);
             const std::string header = std::to_string(st.pass) + " " + lp.name() + "  " +
                                        std::to_string(st.width) + "x" + std::to_string(st.height) + " " +
-                                       format::textureFormatName(st.format);
+                                       format::textureFormatName(st.format) + timing + "###pass" +
+                                       std::to_string(st.pass);
             if (!ImGui::CollapsingHeader(header.c_str())) {
                 continue;
             }

@@ -6,6 +6,7 @@
 #include "shader/ShaderSource.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -512,9 +513,31 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
     glDisable(GL_CULL_FACE);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_FRAMEBUFFER_SRGB);
+    stepMs_.assign(plan_.steps.size(), 0.0);
     for (std::size_t si = 0; si < plan_.steps.size(); ++si) {
         const plan::Step& st = plan_.steps[si];
         SlotGpu& slot = im.slots[static_cast<std::size_t>(st.slot)];
+        // Records this step's time when the loop body ends, whichever way it ends.
+        struct StepTimer {
+            bool on;
+            double& out;
+            std::chrono::steady_clock::time_point start;
+            StepTimer(bool o, double& d) : on(o), out(d) {
+                if (on) {
+                    glFinish();
+                    start = std::chrono::steady_clock::now();
+                }
+            }
+            StepTimer(const StepTimer&) = delete;
+            StepTimer& operator=(const StepTimer&) = delete;
+            ~StepTimer() {
+                if (on) {
+                    glFinish();
+                    out = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                              .count();
+                }
+            }
+        } timer(profiling_, stepMs_[si]);
         // A class's GPU work runs first, on its own state; then this loop's state is set again.
         ParameterBlock hookedParams;
         std::vector<std::pair<std::string, unsigned>> hookTextures;

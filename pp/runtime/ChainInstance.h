@@ -63,6 +63,12 @@ public:
 
     [[nodiscard]] const std::vector<PassReport>& reports() const { return reports_; }
 
+    // Profiling waits for the GPU around every step of render(), so each step's time is its own (the viewer's
+    // per-pass times; deferred renderers such as llvmpipe would otherwise charge work to later steps).
+    void setProfiling(bool on) { profiling_ = on; }
+    // Wall milliseconds of each plan step in the last profiled frame (0 when not profiling).
+    [[nodiscard]] const std::vector<double>& stepMilliseconds() const { return stepMs_; }
+
 private:
     struct Impl;
     explicit ChainInstance(std::unique_ptr<Impl> impl);
@@ -70,6 +76,8 @@ private:
     LoadedChain chain_;
     plan::ChainPlan plan_;
     std::vector<PassReport> reports_;
+    bool profiling_ = false;
+    std::vector<double> stepMs_;
 };
 
 } // namespace ppfx::runtime

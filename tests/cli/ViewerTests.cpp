@@ -98,9 +98,15 @@ TEST(ViewerTest, AnEditedMaterialShowsAndABrokenOneKeepsTheLastGoodImage) {
     writeFile(dir / "c.pp",
               "<?xml version=\"1.0\"?>\n<PostProcess Version=\"1\">\n"
               "  <General TextureFormat=\"R8G8B8\" />\n  <Pass Material=\"tint.mat\" />\n</PostProcess>\n");
+    // The shader broken too, after the material was fixed again: a compile error with its file and line.
+    writeFile(dir / "badshader.frag",
+              "#include \"common/postprocess.glsl\"\nuniform sampler2D SourceColor;\n"
+              "uniform vec3 Tint;\nvoid main() {\n    fragColor = vec4(Tint, 1.0) +;\n}\n");
     writeFile(dir / "s.txt", "frames 2\nprobe 3 2 red.json\ncopy green.mat tint.mat\nwait-reload\n"
                              "probe 3 2 green.json\nstatus good.json\ncopy broken.mat tint.mat\nwait-reload\n"
-                             "status broken.json\nprobe 3 2 kept.json\n");
+                             "status broken.json\nprobe 3 2 kept.json\ncopy green.mat tint.mat\nwait-reload\n"
+                             "copy badshader.frag sh/tint.frag\nwait-reload\nstatus shader.json\n"
+                             "probe 3 2 kept2.json\n");
     const std::string input = (testDataDir() / "sample.png").string();
     const ProcessResult r = runViewer({input, "c.pp", "--script", "s.txt"}, dir);
     ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -123,6 +129,12 @@ TEST(ViewerTest, AnEditedMaterialShowsAndABrokenOneKeepsTheLastGoodImage) {
     const std::string overlay = broken["overlay"].get<std::string>();
     EXPECT_NE(overlay.find("tint.mat:4:"), std::string::npos) << overlay;
     EXPECT_NE(overlay.find("error[PPM005]"), std::string::npos) << overlay;
+    const nlohmann::json shader = readJson(dir / "shader.json");
+    EXPECT_EQ(shader["failedReloads"], 2);
+    const std::string shaderOverlay = shader["overlay"].get<std::string>();
+    EXPECT_NE(shaderOverlay.find("tint.frag:5"), std::string::npos) << shaderOverlay;
+    EXPECT_NE(shaderOverlay.find("error[PPS004]"), std::string::npos) << shaderOverlay;
+    EXPECT_EQ(readJson(dir / "kept2.json")["output"], green["output"]);
 }
 
 TEST(ViewerTest, TheProbeReportsKnownValuesAndFlagsNaN) {
