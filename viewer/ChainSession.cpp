@@ -33,6 +33,9 @@ bool ChainSession::build(int width, int height, image::Encoding encoding) {
 }
 
 bool ChainSession::load(Diagnostics& diags) {
+    if (chainFiles_.empty()) {
+        return true; // nothing to run: the viewer shows its input
+    }
     // Whatever happens, the chain files themselves stay watched, so fixing a broken one reloads.
     for (const std::string& f : chainFiles_) {
         watched_.try_emplace(f, timeOf(f));

@@ -5,9 +5,11 @@
 #include "gpu/GlObject.h"
 #include "gpu/ImageTransfer.h"
 #include "gpu/Program.h"
+#include "gpu/TextureReadback.h"
 #include "image/ImageFile.h"
 #include "shader/ShaderSource.h"
 #include "viewer/ChainSession.h"
+#include "viewer/SceneSource.h"
 #include "viewer/Script.h"
 
 #include <GLFW/glfw3.h>
@@ -79,6 +81,12 @@ private:
     std::unique_ptr<ChainSession> session_;
     image::Image input_;
     gpu::TextureHandle inputTex_;
+    std::unique_ptr<SceneSource> scene_; // a glTF input; its render is the chains' input
+    GLuint sceneTex_ = 0;
+    [[nodiscard]] GLuint inputTexture() const { return scene_ ? sceneTex_ : inputTex_.get(); }
+    [[nodiscard]] bool isScene() const;
+    void drawSceneUi();
+    void orbitInput();
     GLuint output_ = 0;
     std::optional<gpu::Program> view_;
     gpu::VertexArrayHandle vao_;
@@ -94,6 +102,8 @@ private:
     int probeX_ = -1, probeY_ = -1;
     std::map<int, bool> keys_;
     bool dragging_ = false;
+    bool orbiting_ = false;
+    glm::dvec2 lastCursor_{0.0};
 };
 
 bool Viewer::init() {
@@ -112,6 +122,12 @@ bool Viewer::init() {
         }
         overrides_.push_back(po);
     }
+    if (isScene()) {
+        // Stands for the rendered image (size, type, encoding): F16 as `ppfx render` writes its output from.
+        input_ = image::Image::allocate(o_.sceneWidth, o_.sceneHeight, 4, image::PixelType::F16,
+                                        image::Encoding::Srgb);
+        return !diags.hasErrors() || (std::cerr << formatDiagnostics(diags), false);
+    }
     std::optional<image::Image> img = image::readImage(o_.input, diags);
     if (!img || diags.hasErrors()) {
         std::cerr << formatDiagnostics(diags);
@@ -121,20 +137,25 @@ bool Viewer::init() {
     return true;
 }
 
+bool Viewer::isScene() const {
+    const std::string ext = fs::path(o_.input).extension().string();
+    return ext == ".gltf" || ext == ".glb" || ext == ".GLTF" || ext == ".GLB";
+}
+
 void Viewer::renderChain() {
     runtime::ChainInstance* inst = session_->instance();
     if (inst == nullptr) {
-        output_ = inputTex_.get();
+        output_ = inputTexture();
         return;
     }
     Diagnostics diags;
     inst->setProfiling(true); // per-pass times for the panel
     const auto t0 = std::chrono::steady_clock::now();
-    output_ = inst->render(inputTex_.get(), frameTime(frame_, o_.fps, o_.seed), diags);
+    output_ = inst->render(inputTexture(), frameTime(frame_, o_.fps, o_.seed), diags);
     glFinish();
     renderMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (output_ == 0) {
-        output_ = inputTex_.get();
+        output_ = inputTexture();
     }
 }
 
@@ -163,7 +184,7 @@ void Viewer::drawView() {
     const gpu::Program& p = *view_;
     glUseProgram(p.get());
     auto uniform = [&](const char* n) { return glGetUniformLocation(p.get(), n); };
-    glBindTextureUnit(0, inputTex_.get());
+    glBindTextureUnit(0, inputTexture());
     glBindTextureUnit(1, output_);
     glProgramUniform1i(p.get(), uniform("uBefore"), 0);
     glProgramUniform1i(p.get(), uniform("uAfter"), 1);
@@ -191,7 +212,7 @@ void Viewer::drawView() {
     if (px >= 0.0f && py >= 0.0f && px < input_.width && py < input_.height) {
         probeX_ = static_cast<int>(px);
         probeY_ = input_.height - 1 - static_cast<int>(py);
-        probeIn_ = texel(inputTex_.get(), static_cast<int>(px), static_cast<int>(py));
+        probeIn_ = texel(inputTexture(), static_cast<int>(px), static_cast<int>(py));
         probeOut_ = texel(output_, static_cast<int>(px), static_cast<int>(py));
     } else {
         probeX_ = probeY_ = -1;
@@ -281,8 +302,75 @@ void Viewer::drawUi() {
                                "S toggle the before/after split\nEsc quit");
         ImGui::End();
     }
+    if (scene_) {
+        drawSceneUi();
+    }
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+void Viewer::drawSceneUi() {
+    ImGui::SetNextWindowPos(ImVec2(380, 8), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Scene");
+    ImGui::TextUnformatted("right drag: orbit, wheel: distance");
+    bool changed = false;
+    for (deferred::RendererPassDef& p : scene_->definition().passes) {
+        if (p.type->name == "GBufferDebug") {
+            continue; // the view combo below drives it
+        }
+        bool on = p.enabled;
+        if (ImGui::Checkbox(p.type->name.c_str(), &on)) {
+            p.enabled = on;
+            changed = true;
+        }
+    }
+    const std::string current = scene_->debugView().empty() ? "image" : scene_->debugView();
+    if (ImGui::BeginCombo("GBuffer view", current.c_str())) {
+        if (ImGui::Selectable("image", scene_->debugView().empty())) {
+            scene_->setDebugView("");
+            changed = true;
+        }
+        for (const deferred::GBufferView& v : deferred::gbufferViews()) {
+            if (ImGui::Selectable(v.name.c_str(), scene_->debugView() == v.name)) {
+                scene_->setDebugView(v.name);
+                changed = true;
+            }
+        }
+        ImGui::EndCombo();
+    }
+    for (const deferred::PassTiming& t : scene_->renderer().timings()) {
+        ImGui::Text("%-12s %.2f ms", t.type.c_str(), t.milliseconds);
+    }
+    ImGui::End();
+    if (changed) {
+        Diagnostics diags;
+        if (!scene_->apply(diags)) {
+            std::cerr << formatDiagnostics(diags); // the previous renderer stays
+        }
+    }
+}
+
+void Viewer::orbitInput() {
+    double x = 0.0;
+    double y = 0.0;
+    glfwGetCursorPos(window_, &x, &y);
+    const bool overUi = ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().WantCaptureMouse;
+    OrbitCamera& o = scene_->orbit();
+    if (glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS && !overUi) {
+        if (orbiting_) {
+            o.yaw -= static_cast<float>(x - lastCursor_.x) * 0.01f;
+            o.pitch = std::clamp(o.pitch + static_cast<float>(y - lastCursor_.y) * 0.01f, -1.5f, 1.5f);
+            o.moved = true;
+        }
+        orbiting_ = true;
+    } else {
+        orbiting_ = false;
+    }
+    if (!overUi && ImGui::GetCurrentContext() != nullptr && ImGui::GetIO().MouseWheel != 0.0f) {
+        o.distance *= std::pow(0.9f, ImGui::GetIO().MouseWheel);
+        o.moved = true;
+    }
+    lastCursor_ = glm::dvec2(x, y);
 }
 
 void Viewer::handleKeys() {
@@ -355,6 +443,10 @@ void Viewer::frame() {
         lastPoll_ = now;
         session_->reloadIfChanged();
     }
+    if (scene_) {
+        orbitInput();
+        sceneTex_ = scene_->render(frameTime(frame_, o_.fps, o_.seed));
+    }
     renderChain();
     drawView();
     drawUi();
@@ -370,6 +462,19 @@ bool Viewer::screenshot(const std::string& path, Diagnostics& diags) {
                     "unsupported screenshot file type (use .png, .jpg, .exr, .hdr, .tif)");
         return false;
     }
+    const image::PixelType sceneType = image::defaultOutputType(path, input_.type);
+    if (scene_ && session_->chainFiles().empty()) {
+        // The rendered image as `ppfx render -o` writes it: RGB, encoded for the file's convention.
+        image::Image rgba = deferred::readTextureRgba(sceneTex_, input_.width, input_.height);
+        rgba.encoding = input_.encoding;
+        const bool toSrgb = image::fileEncoding(sceneType) == image::Encoding::Srgb &&
+                            input_.encoding == image::Encoding::Linear;
+        image::Image out = deferred::convertForFile(deferred::selectChannels(rgba, 0, 3), sceneType, toSrgb);
+        out.encoding = toSrgb ? image::Encoding::Srgb : input_.encoding;
+        image::WriteOptions wo;
+        wo.type = sceneType;
+        return image::writeImageAtomic(out, path, diags, wo);
+    }
     std::optional<runtime::LoadedChain> chain =
         runtime::loadChains(session_->chainFiles(), paths_, registries_, overrides_, diags);
     if (!chain) {
@@ -382,14 +487,15 @@ bool Viewer::screenshot(const std::string& path, Diagnostics& diags) {
     po.outputSpace = fileEnc == image::Encoding::Srgb ? plan::Space::Srgb : plan::Space::Linear;
     const bool inputAlpha = input_.channels == 2 || input_.channels == 4;
     const bool chainAlpha = chain->passes.empty() || format::hasAlpha(chain->passes.back().format);
-    const int channels = inputAlpha && chainAlpha && image::fileSupportsAlpha(path) ? 4 : 3;
+    // Scenes as `ppfx render` (RGB); images as `ppfx apply`.
+    const int channels = !scene_ && inputAlpha && chainAlpha && image::fileSupportsAlpha(path) ? 4 : 3;
     std::unique_ptr<runtime::ChainInstance> inst =
         runtime::ChainInstance::create(std::move(*chain), registries_, paths_, o_.seed, diags);
     if (!inst || !inst->prepare(input_.width, input_.height, input_.encoding, po, diags)) {
         return false;
     }
     std::optional<image::Image> out =
-        inst->run(inputTex_.get(), frameTime(frame_, o_.fps, o_.seed), channels, outType, fileEnc, diags);
+        inst->run(inputTexture(), frameTime(frame_, o_.fps, o_.seed), channels, outType, fileEnc, diags);
     if (!out) {
         return false;
     }
@@ -446,7 +552,7 @@ bool Viewer::runScript(Diagnostics& diags) {
                 return false;
             }
             const int gy = input_.height - 1 - y; // textures are bottom-up
-            const auto in = texel(inputTex_.get(), x, gy);
+            const auto in = texel(inputTexture(), x, gy);
             const auto out = texel(output_, x, gy);
             auto values = [](const std::array<float, 4>& v) {
                 nlohmann::json a = nlohmann::json::array();
@@ -470,6 +576,37 @@ bool Viewer::runScript(Diagnostics& diags) {
             if (!runtime::parseOverride(c.args[0], po, problem) || session_->instance() == nullptr ||
                 !runtime::applyOverride(session_->instance()->chain(), po, diags)) {
                 diags.error("PPR011", where, problem.empty() ? "the override did not apply" : problem);
+                return false;
+            }
+            frame();
+        } else if (c.verb == "gbuffer-view" || c.verb == "pass") {
+            if (!scene_) {
+                diags.error("PPR011", where, "'" + c.verb + "' needs a glTF scene as the input");
+                return false;
+            }
+            if (c.verb == "gbuffer-view") {
+                const bool image = c.args[0] == "image";
+                if (!image && deferred::findGBufferView(c.args[0]) == nullptr) {
+                    diags.error("PPR011", where, "no GBuffer view '" + c.args[0] + "'");
+                    return false;
+                }
+                scene_->setDebugView(image ? "" : c.args[0]);
+            } else {
+                bool found = false;
+                for (deferred::RendererPassDef& p : scene_->definition().passes) {
+                    if (p.type->name == c.args[0]) {
+                        p.enabled = c.args[1] == "on";
+                        found = true;
+                    }
+                }
+                if (!found || (c.args[1] != "on" && c.args[1] != "off")) {
+                    diags.error("PPR011", where,
+                                "the scene-renderer file has no pass '" + c.args[0] +
+                                    "', or the state is not on/off");
+                    return false;
+                }
+            }
+            if (!scene_->apply(diags)) {
                 return false;
             }
             frame();
@@ -518,10 +655,23 @@ int Viewer::run() {
             view_ = gpu::Program::build(*vs, *fsrc, diags);
         }
         vao_ = gpu::createVertexArray();
-        inputTex_ = gpu::uploadImage(input_);
+        if (isScene()) {
+            scene_ = SceneSource::load(o_.input, o_.sr, o_.sceneWidth, o_.sceneHeight, paths_, diags);
+            if (!scene_) {
+                std::cerr << formatDiagnostics(diags);
+                rc = kExitErrors;
+            } else {
+                input_.encoding = scene_->displayEncoded() ? image::Encoding::Srgb : image::Encoding::Linear;
+                sceneTex_ = scene_->render(frameTime(0, o_.fps, o_.seed));
+            }
+        } else {
+            inputTex_ = gpu::uploadImage(input_);
+        }
         session_ = std::make_unique<ChainSession>(o_.chains, overrides_, paths_, registries_, o_.seed);
-        const bool built = session_->build(input_.width, input_.height, input_.encoding);
-        if (!view_ || (scripted && !built)) {
+        const bool built = rc == 0 && session_->build(input_.width, input_.height, input_.encoding);
+        if (rc != 0) {
+            // the scene did not load: reported above
+        } else if (!view_ || (scripted && !built)) {
             std::cerr << formatDiagnostics(diags) << session_->errors();
             rc = kExitErrors;
         } else if (!o_.script.empty()) {
@@ -549,6 +699,7 @@ int Viewer::run() {
             }
         }
         session_.reset();
+        scene_.reset();
         inputTex_.reset();
         view_.reset();
         vao_.reset();

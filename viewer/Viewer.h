@@ -21,6 +21,10 @@ struct ViewerOptions {
     std::string script;
     int windowWidth = 1280;
     int windowHeight = 800;
+    // Scenes (a .gltf or .glb input): the scene-renderer file (empty: built in) and the image size.
+    std::string sr;
+    int sceneWidth = 1280;
+    int sceneHeight = 720;
 };
 
 // The process exit code (0 ok, 1 input errors, 3 no window/GL).

@@ -2,11 +2,13 @@
 #include "viewer/Viewer.h"
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
 
 int main(int argc, char** argv) {
     CLI::App app{"ppfx-view: look at an image through .pp chains, live", "ppfx-view"};
     ppfx::viewer::ViewerOptions o;
-    app.add_option("input", o.input, "image (PNG, JPEG, EXR, HDR, TIFF)")->required();
+    app.add_option("input", o.input, "image (PNG, JPEG, EXR, HDR, TIFF) or glTF scene (.gltf, .glb)")
+        ->required();
     app.add_option("chains", o.chains, "chain files, applied one after another");
     app.add_option("--set", o.sets, "override a parameter, as in ppfx apply");
     app.add_option("--data-dir", o.dataDirs, "extra data folder holding materials/ and shaders/");
@@ -19,11 +21,24 @@ int main(int argc, char** argv) {
     app.add_option("--script", o.script,
                    "run a script of commands (screenshot, copy, wait-reload, status, probe) and exit");
     app.add_option("--window", o.windowWidth, "window width (default 1280)")->check(CLI::PositiveNumber);
+    app.add_option("--sr", o.sr, "scene-renderer file for a glTF input (default: the built-in one)");
+    std::string size;
+    app.add_option("--size", size, "image size of a glTF input, WIDTHxHEIGHT (default 1280x720)");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         const int rc = app.exit(e);
         return rc == 0 ? 0 : 2;
+    }
+    if (!size.empty()) {
+        char x = 0;
+        char rest = 0;
+        if (std::sscanf(size.c_str(), "%d%c%d%c", &o.sceneWidth, &x, &o.sceneHeight, &rest) != 3 ||
+            x != 'x' || o.sceneWidth <= 0 || o.sceneHeight <= 0) {
+            std::fprintf(stderr, "--size: error[PPR008]: '%s' is not WIDTHxHEIGHT with positive numbers\n",
+                         size.c_str());
+            return 1;
+        }
     }
     return ppfx::viewer::runViewer(o);
 }

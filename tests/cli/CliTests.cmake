@@ -39,5 +39,6 @@ ppfx_add_cli_test_executable(ppfx_cli_cpu_tests "cli;cpu" CliCpuTests.cpp)
 
 # The viewer under xvfb-run, in its scripted mode: labels "viewer;gl".
 ppfx_add_cli_test_executable(ppfx_viewer_tests "viewer;gl" ViewerTests.cpp)
-target_compile_definitions(ppfx_viewer_tests PRIVATE PPFX_VIEWER="$<TARGET_FILE:ppfx-view>")
-add_dependencies(ppfx_viewer_tests ppfx-view)
+target_compile_definitions(ppfx_viewer_tests PRIVATE PPFX_VIEWER="$<TARGET_FILE:ppfx-view>"
+  PPFX_MAKE_SCENES="$<TARGET_FILE:ppfx-make-scenes>")
+add_dependencies(ppfx_viewer_tests ppfx-view ppfx-make-scenes)

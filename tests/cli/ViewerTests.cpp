@@ -163,6 +163,67 @@ TEST(ViewerTest, TheProbeReportsKnownValuesAndFlagsNaN) {
     EXPECT_EQ(n["input"][1], "NaN");
 }
 
+fs::path testScene(const std::string& name) {
+    static const fs::path dir = scratchDir("viewer-scenes");
+    const fs::path p = dir / (name + ".gltf");
+    if (!fs::exists(p)) {
+        EXPECT_EQ(runProcess(PPFX_MAKE_SCENES, {dir.string(), name}).exitCode, 0);
+    }
+    return p;
+}
+
+TEST(ViewerTest, ASceneScreenshotEqualsPpfxRenderWithChainsAndGBufferViews) {
+    REQUIRE_XVFB();
+    const fs::path dir = scratchDir("viewer-scene");
+    const std::string room = testScene("room").string();
+    const std::vector<std::string> size = {"--size", "160x90"};
+    // The scene alone and through a chain.
+    for (const std::vector<std::string>& chain :
+         {std::vector<std::string>{}, std::vector<std::string>{effect("Sepia.pp").string()}}) {
+        const fs::path shot = dir / ("view" + std::to_string(chain.size()) + ".png");
+        const fs::path ref = dir / ("render" + std::to_string(chain.size()) + ".png");
+        std::vector<std::string> va = {room};
+        va.insert(va.end(), chain.begin(), chain.end());
+        va.insert(va.end(), {"--size", "160x90", "--screenshot", shot.string()});
+        const ProcessResult v = runViewer(va);
+        ASSERT_EQ(v.exitCode, 0) << v.err;
+        std::vector<std::string> ra = {"render", room, "-o", ref.string(), "-q", "--size", "160x90"};
+        if (!chain.empty()) {
+            ra.insert(ra.end(), {"--pp", chain[0]});
+        }
+        const ProcessResult r = runPpfx(ra);
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        EXPECT_TRUE(samePixels(shot, ref));
+    }
+    // The GBuffer depth view and a pass switched off, against a scene-renderer file that says the same.
+    writeFile(dir / "s.txt",
+              "gbuffer-view Depth\nscreenshot depth.png\ngbuffer-view image\npass Lighting off\n"
+              "screenshot unlit.png\n");
+    const ProcessResult v = runViewer({room, "--size", "160x90", "--script", "s.txt"}, dir);
+    ASSERT_EQ(v.exitCode, 0) << v.err;
+    std::string sr = "<SceneRenderer Version=\"1\"><Pass Type=\"GBuffer\"/><Pass Type=\"HBAO\"/>"
+                     "<Pass Type=\"HDAO\" Enabled=\"false\"/><Pass Type=\"Ambient\"/><Pass Type=\"Glow\"/>"
+                     "<Pass Type=\"Lighting\" Enabled=\"LIT\"/><Pass Type=\"GodRays\"/>"
+                     "<Pass Type=\"DepthFog\" Enabled=\"false\"/><Pass Type=\"EdgeAA\"/>"
+                     "<Pass Type=\"DOF\" Enabled=\"false\"/><Pass Type=\"EndHDR\"/>"
+                     "<Pass Type=\"GBufferDebug\" Enabled=\"DEBUG\" View=\"Depth\"/></SceneRenderer>";
+    auto variant = [&](const std::string& lit, const std::string& debug) {
+        std::string t = sr;
+        t.replace(t.find("LIT"), 3, lit);
+        t.replace(t.find("DEBUG"), 5, debug);
+        return t;
+    };
+    writeFile(dir / "depth.sr", variant("true", "true"));
+    writeFile(dir / "unlit.sr", variant("false", "false"));
+    for (const char* name : {"depth", "unlit"}) {
+        const fs::path ref = dir / (std::string(name) + "-render.png");
+        const ProcessResult r = runPpfx({"render", room, "--sr", (dir / (std::string(name) + ".sr")).string(),
+                                         "-o", ref.string(), "-q", "--size", "160x90"});
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        EXPECT_TRUE(samePixels(dir / (std::string(name) + ".png"), ref)) << name;
+    }
+}
+
 TEST(ViewerTest, ABadScriptIsRefusedWithItsLine) {
     REQUIRE_XVFB();
     const fs::path dir = scratchDir("viewer-badscript");
