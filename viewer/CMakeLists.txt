@@ -6,7 +6,8 @@ add_executable(ppfx-view
   ${CMAKE_CURRENT_SOURCE_DIR}/Viewer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ChainSession.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/Script.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/SceneSource.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/SceneSource.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/ParameterSaver.cpp)
 target_include_directories(ppfx-view PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(ppfx-view PRIVATE ppfx_core ppfx_effects ppfx_deferred glfw PkgConfig::IMGUI OpenGL::OpenGL
   CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -2,6 +2,7 @@
 
 #include "classes/Builtins.h"
 #include "effects/DeferredClasses.h"
+#include "format/ParameterParser.h"
 #include "gpu/GlObject.h"
 #include "gpu/ImageTransfer.h"
 #include "gpu/Program.h"
@@ -9,6 +10,7 @@
 #include "image/ImageFile.h"
 #include "shader/ShaderSource.h"
 #include "viewer/ChainSession.h"
+#include "viewer/ParameterSaver.h"
 #include "viewer/SceneSource.h"
 #include "viewer/Script.h"
 
@@ -27,6 +29,7 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <thread>
 
 namespace ppfx::viewer {
@@ -102,6 +105,8 @@ private:
     int probeX_ = -1, probeY_ = -1;
     std::map<int, bool> keys_;
     bool dragging_ = false;
+    std::set<std::pair<int, std::string>> dirty_; // (pass, parameter) edited since the last save
+    bool saveEdits(Diagnostics& diags);
     bool orbiting_ = false;
     glm::dvec2 lastCursor_{0.0};
 };
@@ -270,8 +275,31 @@ void Viewer::drawUi() {
                 for (int k = 0; k < n; ++k) {
                     v[k] = static_cast<float>(value.values[static_cast<std::size_t>(k)]);
                 }
-                if (ImGui::DragScalarN(name.c_str(), ImGuiDataType_Float, v, n, 0.01f)) {
+                // The material's Min/Max/Step annotations, when it has them, shape the widget.
+                const format::ParameterDef* def = lp.material->find(name);
+                float lo = 0.0f;
+                float hi = 0.0f;
+                float speed = 0.01f;
+                if (def != nullptr && def->minValue && def->maxValue) {
+                    lo = static_cast<float>(*def->minValue);
+                    hi = static_cast<float>(*def->maxValue);
+                    speed = (hi - lo) / 200.0f;
+                }
+                if (def != nullptr && def->step) {
+                    speed = static_cast<float>(*def->step);
+                }
+                if (ImGui::DragScalarN(name.c_str(), ImGuiDataType_Float, v, n, speed,
+                                       lo < hi ? &lo : nullptr, lo < hi ? &hi : nullptr)) {
                     lp.params.setFloats(name, std::vector<double>(v, v + n));
+                    dirty_.insert({st.pass, name});
+                }
+            }
+            const bool passDirty =
+                std::any_of(dirty_.begin(), dirty_.end(), [&](const auto& d) { return d.first == st.pass; });
+            if (passDirty && ImGui::Button("Save to file")) {
+                Diagnostics diags;
+                if (!saveEdits(diags)) {
+                    std::cerr << formatDiagnostics(diags);
                 }
             }
             ImGui::PopID();
@@ -307,6 +335,22 @@ void Viewer::drawUi() {
     }
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+// Writes every edited value back into the element it came from (ParameterSaver.h). The watcher then reloads
+// the changed files, which now hold the tuned values.
+bool Viewer::saveEdits(Diagnostics& diags) {
+    runtime::ChainInstance* inst = session_->instance();
+    if (inst == nullptr) {
+        return true;
+    }
+    bool ok = true;
+    for (const auto& [pass, name] : dirty_) {
+        const runtime::ParamValue* v = inst->chain().passes[static_cast<std::size_t>(pass)].params.find(name);
+        ok = v != nullptr && saveParameter(name, *v, diags) && ok;
+    }
+    dirty_.clear();
+    return ok;
 }
 
 void Viewer::drawSceneUi() {
@@ -610,6 +654,33 @@ bool Viewer::runScript(Diagnostics& diags) {
                 return false;
             }
             frame();
+        } else if (c.verb == "edit") {
+            // As a widget edit: PASS.PARAM=VALUES, the value keeps its origin so `save` can write it back.
+            const std::string& a = c.args[0];
+            const auto dot = a.find('.');
+            const auto eq = a.find('=');
+            runtime::ChainInstance* inst = session_->instance();
+            if (dot == std::string::npos || eq == std::string::npos || eq < dot || inst == nullptr) {
+                diags.error("PPR011", where, "edit takes PASS.PARAM=VALUES with a pass number");
+                return false;
+            }
+            const std::size_t pass = static_cast<std::size_t>(std::atoi(a.substr(0, dot).c_str()));
+            const std::string name = a.substr(dot + 1, eq - dot - 1);
+            const runtime::ParamValue* v =
+                pass < inst->chain().passes.size() ? inst->chain().passes[pass].params.find(name) : nullptr;
+            std::vector<double> values;
+            std::string problem;
+            if (v == nullptr || !format::parseValues(a.substr(eq + 1), v->type, values, problem)) {
+                diags.error("PPR011", where, "no such parameter, or a bad value: " + problem);
+                return false;
+            }
+            inst->chain().passes[pass].params.setFloats(name, values); // keeps the value's origin
+            dirty_.insert({static_cast<int>(pass), name});
+            frame();
+        } else if (c.verb == "save") {
+            if (!saveEdits(diags)) {
+                return false;
+            }
         } else if (c.verb == "quit") {
             break;
         }

@@ -51,6 +51,11 @@ struct ParameterDef {
     std::vector<double> values; // componentCount(type) numbers; matrices row by row as written
     TextureSource texture;      // for Texture parameters
     SourceLocation location;
+    // Optional annotations for editors (the viewer's widgets): Min="0" Max="1" Step="0.01" on the element.
+    // They do not clamp what the chain computes with.
+    std::optional<double> minValue;
+    std::optional<double> maxValue;
+    std::optional<double> step;
 };
 
 struct ShaderRef {

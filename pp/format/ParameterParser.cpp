@@ -190,9 +190,29 @@ std::optional<ParameterDef> parseParameter(const XmlDocument& doc, pugi::xml_nod
     };
     if (p.type != ParamType::Texture) {
         for (pugi::xml_attribute a : element.attributes()) {
-            if (std::string_view(a.name()) != "Name") {
-                unknownAttribute(a);
+            const std::string_view an = a.name();
+            if (an == "Name") {
+                continue;
             }
+            if (an == "Min" || an == "Max" || an == "Step") {
+                std::vector<double> v;
+                std::string problem;
+                if (!parseValues(a.value(), ParamType::Float, v, problem) ||
+                    (an == "Step" && !(v[0] > 0.0))) {
+                    diags.error("PPM021", doc.locate(element, a),
+                                "annotation " + std::string(an) + " of '" + p.name +
+                                    "' must be one finite number" + (an == "Step" ? " above 0" : ""));
+                    ok = false;
+                    continue;
+                }
+                (an == "Min" ? p.minValue : an == "Max" ? p.maxValue : p.step) = v[0];
+                continue;
+            }
+            unknownAttribute(a);
+        }
+        if (p.minValue && p.maxValue && *p.minValue > *p.maxValue) {
+            diags.error("PPM021", where, "parameter '" + p.name + "': Min is above Max");
+            ok = false;
         }
         std::string problem;
         if (!parseValues(element.child_value(), p.type, p.values, problem)) {

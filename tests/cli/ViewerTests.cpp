@@ -224,6 +224,43 @@ TEST(ViewerTest, ASceneScreenshotEqualsPpfxRenderWithChainsAndGBufferViews) {
     }
 }
 
+TEST(ViewerTest, TunedValuesAreSavedIntoTheirElementsAndTheRestOfTheFileStays) {
+    REQUIRE_XVFB();
+    const fs::path dir = scratchDir("viewer-save");
+    writeFile(dir / "sh/tint.frag",
+              "#include \"common/postprocess.glsl\"\nuniform sampler2D SourceColor;\n"
+              "uniform vec3 Tint;\nuniform float Gain;\nvoid main() {\n"
+              "    fragColor = vec4(texture(SourceColor, vTexCoord).rgb * Tint * Gain, 1.0);\n}\n");
+    const std::string mat = "<?xml version=\"1.0\"?>\n<!-- tuned by hand -->\n<Material Version=\"1\">\n"
+                            "  <Shader Fragment=\"sh/tint.frag\" />\n"
+                            "  <Float3 Name=\"Tint\" Min=\"0\" Max=\"1\">1 1 1</Float3>  <!-- keep -->\n"
+                            "  <Float Name=\"Gain\">1</Float>\n</Material>\n";
+    writeFile(dir / "tint.mat", mat);
+    // The .pp overrides Gain: its value is saved into the .pp, Tint's into the .mat.
+    const std::string pp =
+        "<?xml version=\"1.0\"?>\n<PostProcess Version=\"1\">\n  <General TextureFormat=\"R8G8B8\" />\n"
+        "  <Pass Material=\"tint.mat\">\n    <Float Name=\"Gain\">0.5</Float>\n  </Pass>\n"
+        "</PostProcess>\n";
+    writeFile(dir / "c.pp", pp);
+    writeFile(dir / "s.txt",
+              "edit 0.Tint=0.25,0.5,1\nedit 0.Gain=2\nprobe 1 1 edited.json\nsave\nwait-reload\n"
+              "status saved.json\nprobe 1 1 reloaded.json\n");
+    const ProcessResult r =
+        runViewer({(testDataDir() / "sample.png").string(), "c.pp", "--script", "s.txt"}, dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::string expectMat = mat;
+    expectMat.replace(expectMat.find(">1 1 1<"), 7, ">0.25 0.5 1<");
+    EXPECT_EQ(*fileBytes(dir / "tint.mat"), expectMat);
+    std::string expectPp = pp;
+    expectPp.replace(expectPp.find(">0.5<"), 5, ">2<");
+    EXPECT_EQ(*fileBytes(dir / "c.pp"), expectPp);
+    const nlohmann::json saved = readJson(dir / "saved.json");
+    EXPECT_EQ(saved["failedReloads"], 0);
+    EXPECT_GE(saved["reloads"].get<int>(), 1);
+    EXPECT_EQ(readJson(dir / "reloaded.json")["output"], readJson(dir / "edited.json")["output"])
+        << "the reloaded files hold the tuned values";
+}
+
 TEST(ViewerTest, ABadScriptIsRefusedWithItsLine) {
     REQUIRE_XVFB();
     const fs::path dir = scratchDir("viewer-badscript");

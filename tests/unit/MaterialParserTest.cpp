@@ -197,6 +197,31 @@ TEST_F(MaterialParserTest, ReservedNamesWithTheirTypesAreAccepted) {
 // ----------------------------------------------------------------------------------------------------------
 // Diagnostics
 
+TEST_F(MaterialParserTest, EditorAnnotationsMinMaxStep) {
+    std::optional<MaterialDef> m =
+        parse(material("  <Float Name=\"Gain\" Min=\"0\" Max=\"4\" Step=\"0.05\">1</Float>\n"
+                       "  <Float2 Name=\"Offset\">0 0</Float2>\n"));
+    ASSERT_TRUE(m.has_value()) << formatDiagnostics(diags);
+    EXPECT_EQ(diags.all().size(), 0u) << formatDiagnostics(diags);
+    const ParameterDef* g = m->find("Gain");
+    ASSERT_NE(g, nullptr);
+    EXPECT_EQ(g->minValue, 0.0);
+    EXPECT_EQ(g->maxValue, 4.0);
+    EXPECT_EQ(g->step, 0.05);
+    EXPECT_FALSE(m->find("Offset")->minValue.has_value());
+}
+
+TEST_F(MaterialParserTest, PPM021BadAnnotations) {
+    EXPECT_FALSE(parse(material("  <Float Name=\"A\" Min=\"2\" Max=\"1\">1</Float>\n")).has_value());
+    EXPECT_TRUE(hasDiagAt(diags, "PPM021", Severity::Error, path, 3, 3));
+    diags = Diagnostics();
+    EXPECT_FALSE(parse(material("  <Float Name=\"A\" Step=\"0\">1</Float>\n")).has_value());
+    EXPECT_TRUE(hasDiagAt(diags, "PPM021", Severity::Error, path, 3, 19)); // the attribute
+    diags = Diagnostics();
+    EXPECT_FALSE(parse(material("  <Float Name=\"A\" Max=\"inf\">1</Float>\n")).has_value());
+    EXPECT_EQ(countCode(diags, "PPM021"), 1);
+}
+
 TEST_F(MaterialParserTest, PPM001WrongRoot) {
     std::optional<MaterialDef> m = parse("<?xml version=\"1.0\"?>\n<PostProcess Version=\"1\"/>\n");
     EXPECT_FALSE(m.has_value());
