@@ -395,7 +395,7 @@ TEST_F(MaterialParserTest, PPM013TextureProblems) {
 TEST_F(MaterialParserTest, PPM014UnknownAttributesAndTextWarn) {
     std::optional<MaterialDef> m = parse("<Material Version=\"1\" Author=\"x\">\n"
                                          "  <Shader Fragment=\"s.frag\" Geometry=\"g.geom\"/>\n"
-                                         "  <Float Name=\"a\" Min=\"0\">1</Float>\n"
+                                         "  <Float Name=\"a\" Unit=\"px\">1</Float>\n"
                                          "  <Texture Name=\"t\" Size=\"4\">tex.png</Texture>\n"
                                          "  hello\n"
                                          "</Material>\n");
