@@ -106,6 +106,7 @@ private:
     std::map<int, bool> keys_;
     bool dragging_ = false;
     std::set<std::pair<int, std::string>> dirty_; // (pass, parameter) edited since the last save
+    std::set<int> bypassed_;                      // passes switched off in the panel
     bool saveEdits(Diagnostics& diags);
     bool orbiting_ = false;
     glm::dvec2 lastCursor_{0.0};
@@ -155,6 +156,9 @@ void Viewer::renderChain() {
     }
     Diagnostics diags;
     inst->setProfiling(true); // per-pass times for the panel
+    for (std::size_t i = 0; i < inst->chain().passes.size(); ++i) {
+        inst->setBypassed(i, bypassed_.count(static_cast<int>(i)) != 0); // survives reloads
+    }
     const auto t0 = std::chrono::steady_clock::now();
     output_ = inst->render(inputTexture(), frameTime(frame_, o_.fps, o_.seed), diags);
     glFinish();
@@ -266,6 +270,14 @@ void Viewer::drawUi() {
                 continue;
             }
             ImGui::PushID(st.pass);
+            bool on = bypassed_.count(st.pass) == 0;
+            if (ImGui::Checkbox("enabled", &on)) {
+                if (on) {
+                    bypassed_.erase(st.pass);
+                } else {
+                    bypassed_.insert(st.pass);
+                }
+            }
             for (const auto& [name, value] : lp.params.all()) {
                 const int n = format::componentCount(value.type);
                 if (value.type == format::ParamType::Texture || n > 4 || format::isIntegerType(value.type)) {
@@ -676,6 +688,17 @@ bool Viewer::runScript(Diagnostics& diags) {
             }
             inst->chain().passes[pass].params.setFloats(name, values); // keeps the value's origin
             dirty_.insert({static_cast<int>(pass), name});
+            frame();
+        } else if (c.verb == "bypass") {
+            const int pass = std::atoi(c.args[0].c_str());
+            if (c.args[1] == "on") {
+                bypassed_.insert(pass);
+            } else if (c.args[1] == "off") {
+                bypassed_.erase(pass);
+            } else {
+                diags.error("PPR011", where, "bypass takes a pass number and on or off");
+                return false;
+            }
             frame();
         } else if (c.verb == "save") {
             if (!saveEdits(diags)) {

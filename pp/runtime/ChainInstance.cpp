@@ -541,8 +541,13 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
         // A class's GPU work runs first, on its own state; then this loop's state is set again.
         ParameterBlock hookedParams;
         std::vector<std::pair<std::string, unsigned>> hookTextures;
+        // A bypassed pass copies its SourceColor into its target (resampled when the sizes differ): the
+        // viewer's per-pass switch, which keeps the plan and every other pass as they are.
+        const bool bypassed = st.kind == plan::StepKind::Pass && st.pass >= 0 &&
+                              static_cast<std::size_t>(st.pass) < bypassed_.size() &&
+                              bypassed_[static_cast<std::size_t>(st.pass)];
         const bool hooked =
-            st.kind == plan::StepKind::Pass && im.passes[static_cast<std::size_t>(st.pass)].hook;
+            !bypassed && st.kind == plan::StepKind::Pass && im.passes[static_cast<std::size_t>(st.pass)].hook;
         if (hooked) {
             hookedParams = chain_.passes[static_cast<std::size_t>(st.pass)].params;
             im.passes[static_cast<std::size_t>(st.pass)].hook->beforeDraw(textureOf(st.source, false), time,
@@ -562,7 +567,7 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
         glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, opaque ? GL_FALSE : GL_TRUE);
         const auto [srcW, srcH] = sizeOf(st.source);
         const auto [scnW, scnH] = sizeOf(st.scene);
-        if (st.kind != plan::StepKind::Pass) {
+        if (st.kind != plan::StepKind::Pass || bypassed) {
             const gpu::Program& cp = *im.convert;
             glUseProgram(cp.get());
             glBindTextureUnit(kSourceUnit, textureOf(st.source, false));
@@ -570,7 +575,9 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
             if (const gpu::UniformInfo* u = cp.uniform("ppfx_Input")) {
                 glProgramUniform1i(cp.get(), u->location, static_cast<GLint>(kSourceUnit));
             }
-            const int mode = st.fromSpace == st.space ? 0 : (st.space == plan::Space::Linear ? 1 : 2);
+            const int mode = bypassed                   ? (st.width == srcW && st.height == srcH ? 0 : 3)
+                             : st.fromSpace == st.space ? 0
+                                                        : (st.space == plan::Space::Linear ? 1 : 2);
             if (const gpu::UniformInfo* u = cp.uniform("ppfx_Mode")) {
                 glProgramUniform1i(cp.get(), u->location, mode);
             }

@@ -11,6 +11,7 @@
 #include "runtime/ChainLoader.h"
 #include "runtime/Registries.h"
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <optional>
@@ -66,6 +67,12 @@ public:
     // Profiling waits for the GPU around every step of render(), so each step's time is its own (the viewer's
     // per-pass times; deferred renderers such as llvmpipe would otherwise charge work to later steps).
     void setProfiling(bool on) { profiling_ = on; }
+    // A bypassed pass copies its input into its target instead of running (the viewer's pass switch).
+    void setBypassed(std::size_t pass, bool bypassed) {
+        bypassed_.resize(std::max(bypassed_.size(), pass + 1), false);
+        bypassed_[pass] = bypassed;
+    }
+    [[nodiscard]] bool bypassed(std::size_t pass) const { return pass < bypassed_.size() && bypassed_[pass]; }
     // Wall milliseconds of each plan step in the last profiled frame (0 when not profiling).
     [[nodiscard]] const std::vector<double>& stepMilliseconds() const { return stepMs_; }
 
@@ -78,6 +85,7 @@ private:
     std::vector<PassReport> reports_;
     bool profiling_ = false;
     std::vector<double> stepMs_;
+    std::vector<bool> bypassed_;
 };
 
 } // namespace ppfx::runtime

@@ -2,6 +2,7 @@
 // material edited on disk shows in the next frames, a broken one keeps the last good image and shows its
 // diagnostic in the overlay, and the pixel probe reports the known values of known pixels (NaN flagged).
 #include "CliSupport.h"
+#include "image/Colour.h"
 #include "image/ImageFile.h"
 
 #include <cmath>
@@ -149,7 +150,8 @@ TEST(ViewerTest, TheProbeReportsKnownValuesAndFlagsNaN) {
             return static_cast<float>(x) * 0.25f + static_cast<float>(y) * 0.125f +
                    static_cast<float>(c) * 0.01f;
         }));
-    writeFile(dir / "s.txt", "probe 1 2 a.json\nprobe 2 1 nan.json\n");
+    writeFile(dir / "s.txt", "probe 1 2 a.json\nprobe 2 1 nan.json\nprobe 1 2 inverted.json\nbypass 0 on\n"
+                             "probe 1 2 bypassed.json\nbypass 0 off\nprobe 1 2 again.json\n");
     const ProcessResult r =
         runViewer({img.string(), effect("Inverse.pp").string(), "--script", "s.txt"}, dir);
     ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -161,6 +163,17 @@ TEST(ViewerTest, TheProbeReportsKnownValuesAndFlagsNaN) {
     const nlohmann::json n = readJson(dir / "nan.json");
     EXPECT_FALSE(n["inputFinite"].get<bool>());
     EXPECT_EQ(n["input"][1], "NaN");
+    // Inverse's one pass switched off passes its input through (Inverse is an 8-bit sRGB chain: the linear
+    // input arrives sRGB-encoded in 8 bits); on again, it inverts.
+    const nlohmann::json inverted = readJson(dir / "inverted.json");
+    const nlohmann::json bypassed = readJson(dir / "bypassed.json");
+    for (int c = 0; c < 3; ++c) {
+        const double encoded = image::linearToSrgb(a["input"][c].get<double>());
+        EXPECT_NEAR(bypassed["output"][c].get<double>(), encoded, 0.5 / 255 + 1e-6) << c;
+        EXPECT_NEAR(inverted["output"][c].get<double>() + bypassed["output"][c].get<double>(), 1.0, 1e-6)
+            << c;
+    }
+    EXPECT_EQ(readJson(dir / "again.json")["output"], inverted["output"]);
 }
 
 fs::path testScene(const std::string& name) {
