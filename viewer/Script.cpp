@@ -17,7 +17,7 @@ std::optional<std::vector<ScriptCommand>> readScript(const std::string& path, Di
         {"frames", {1, 1}},       {"screenshot", {1, 1}}, {"copy", {2, 2}}, {"wait-reload", {0, 1}},
         {"status", {1, 1}},       {"probe", {3, 3}},      {"set", {1, 1}},  {"quit", {0, 0}},
         {"gbuffer-view", {1, 1}}, {"pass", {2, 2}},       {"edit", {1, 1}}, {"save", {0, 0}},
-        {"bypass", {2, 2}},
+        {"bypass", {2, 2}},       {"drop", {1, 1}},
     };
     std::vector<ScriptCommand> out;
     std::string text;

@@ -63,7 +63,7 @@ bool finiteAll(const std::array<float, 4>& v) {
 
 class Viewer {
 public:
-    explicit Viewer(const ViewerOptions& o) : o_(o) {}
+    explicit Viewer(const ViewerOptions& o) : o_(o), inputPath_(o.input), chains_(o.chains) {}
     int run();
 
 private:
@@ -77,6 +77,13 @@ private:
     void handleKeys();
 
     const ViewerOptions& o_;
+    std::string inputPath_;           // what is shown (changed by a drop)
+    std::vector<std::string> chains_; // the chains, in order (a dropped .pp is appended)
+    std::string dropErrors_;          // the last drop that could not be opened
+    double lastWaitMs_ = 0.0;         // the last wait-reload: edit to reloaded frame
+    void onDrop(const std::vector<std::string>& paths);
+    bool openInput(const std::string& path, Diagnostics& diags);
+    void rebuildSession();
     GLFWwindow* window_ = nullptr;
     format::SearchPaths paths_;
     runtime::Registries registries_;
@@ -134,7 +141,7 @@ bool Viewer::init() {
                                         image::Encoding::Srgb);
         return !diags.hasErrors() || (std::cerr << formatDiagnostics(diags), false);
     }
-    std::optional<image::Image> img = image::readImage(o_.input, diags);
+    std::optional<image::Image> img = image::readImage(inputPath_, diags);
     if (!img || diags.hasErrors()) {
         std::cerr << formatDiagnostics(diags);
         return false;
@@ -144,7 +151,7 @@ bool Viewer::init() {
 }
 
 bool Viewer::isScene() const {
-    const std::string ext = fs::path(o_.input).extension().string();
+    const std::string ext = fs::path(inputPath_).extension().string();
     return ext == ".gltf" || ext == ".glb" || ext == ".GLTF" || ext == ".GLB";
 }
 
@@ -236,7 +243,7 @@ void Viewer::drawUi() {
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(360, 420), ImGuiCond_FirstUseEver);
     ImGui::Begin("Chain");
-    ImGui::Text("%s", o_.input.c_str());
+    ImGui::Text("%s", inputPath_.c_str());
     ImGui::Text("frame %lld (t = %.3f s), render %.2f ms", frame_, static_cast<double>(frame_) / o_.fps,
                 renderMs_);
     if (ImGui::Button(playing_ ? "Pause" : "Play")) {
@@ -327,6 +334,12 @@ void Viewer::drawUi() {
                     finiteAll(probeOut_) ? "" : "  NaN/Inf!");
         ImGui::End();
     }
+    if (!dropErrors_.empty()) {
+        ImGui::SetNextWindowPos(ImVec2(8, 640), ImGuiCond_Always);
+        ImGui::Begin("Could not open the dropped file", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+        ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "%s", dropErrors_.c_str());
+        ImGui::End();
+    }
     if (!session_->errors().empty()) {
         // The broken file's diagnostics; the picture is still the last good chain's.
         ImGui::SetNextWindowPos(ImVec2(8, 440), ImGuiCond_Always);
@@ -347,6 +360,57 @@ void Viewer::drawUi() {
     }
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+// Files dropped onto the window: chains are appended, an image or a scene replaces the input. What cannot be
+// opened is reported in the overlay and changes nothing.
+void Viewer::onDrop(const std::vector<std::string>& paths) {
+    Diagnostics diags;
+    dropErrors_.clear();
+    for (const std::string& p : paths) {
+        const std::string ext = fs::path(p).extension().string();
+        if (ext == ".pp" || ext == ".PP") {
+            chains_.push_back(p);
+            rebuildSession();
+        } else if (!openInput(p, diags)) {
+            dropErrors_ += formatDiagnostics(diags);
+            diags = Diagnostics();
+        }
+    }
+}
+
+bool Viewer::openInput(const std::string& path, Diagnostics& diags) {
+    const std::string previous = inputPath_;
+    inputPath_ = path;
+    if (isScene()) {
+        std::unique_ptr<SceneSource> s =
+            SceneSource::load(path, o_.sr, o_.sceneWidth, o_.sceneHeight, paths_, diags);
+        if (!s) {
+            inputPath_ = previous;
+            return false;
+        }
+        scene_ = std::move(s);
+        input_ = image::Image::allocate(o_.sceneWidth, o_.sceneHeight, 4, image::PixelType::F16,
+                                        scene_->displayEncoded() ? image::Encoding::Srgb
+                                                                 : image::Encoding::Linear);
+        sceneTex_ = scene_->render(frameTime(frame_, o_.fps, o_.seed));
+    } else {
+        std::optional<image::Image> img = image::readImage(path, diags);
+        if (!img) {
+            inputPath_ = previous;
+            return false;
+        }
+        scene_.reset();
+        input_ = std::move(*img);
+        inputTex_ = gpu::uploadImage(input_);
+    }
+    rebuildSession();
+    return true;
+}
+
+void Viewer::rebuildSession() {
+    session_ = std::make_unique<ChainSession>(chains_, overrides_, paths_, registries_, o_.seed);
+    session_->build(input_.width, input_.height, input_.encoding); // a failure shows in the overlay
 }
 
 // Writes every edited value back into the element it came from (ParameterSaver.h). The watcher then reloads
@@ -593,8 +657,14 @@ bool Viewer::runScript(Diagnostics& diags) {
                 std::this_thread::sleep_for(std::chrono::milliseconds(10));
             }
             frame();
+            lastWaitMs_ = (glfwGetTime() - start) * 1000.0; // from the edit to a frame of the reloaded chain
         } else if (c.verb == "status") {
             nlohmann::json j{{"frame", frame_},
+                             {"input", inputPath_},
+                             {"chains", chains_},
+                             {"dropErrors", dropErrors_},
+                             {"lastReloadMs", lastWaitMs_},
+                             {"size", {input_.width, input_.height}},
                              {"reloads", session_->reloads()},
                              {"failedReloads", session_->failedReloads()},
                              {"overlay", session_->errors()},
@@ -689,6 +759,9 @@ bool Viewer::runScript(Diagnostics& diags) {
             inst->chain().passes[pass].params.setFloats(name, values); // keeps the value's origin
             dirty_.insert({static_cast<int>(pass), name});
             frame();
+        } else if (c.verb == "drop") {
+            onDrop({c.args[0]});
+            frame();
         } else if (c.verb == "bypass") {
             const int pass = std::atoi(c.args[0].c_str());
             if (c.args[1] == "on") {
@@ -731,6 +804,11 @@ int Viewer::run() {
         return kExitNoGpu;
     }
     glfwMakeContextCurrent(window_);
+    glfwSetWindowUserPointer(window_, this);
+    glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
+        static_cast<Viewer*>(glfwGetWindowUserPointer(w))
+            ->onDrop(std::vector<std::string>(paths, paths + count));
+    });
     glfwSwapInterval(scripted ? 0 : 1);
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
@@ -750,7 +828,7 @@ int Viewer::run() {
         }
         vao_ = gpu::createVertexArray();
         if (isScene()) {
-            scene_ = SceneSource::load(o_.input, o_.sr, o_.sceneWidth, o_.sceneHeight, paths_, diags);
+            scene_ = SceneSource::load(inputPath_, o_.sr, o_.sceneWidth, o_.sceneHeight, paths_, diags);
             if (!scene_) {
                 std::cerr << formatDiagnostics(diags);
                 rc = kExitErrors;
@@ -761,7 +839,7 @@ int Viewer::run() {
         } else {
             inputTex_ = gpu::uploadImage(input_);
         }
-        session_ = std::make_unique<ChainSession>(o_.chains, overrides_, paths_, registries_, o_.seed);
+        session_ = std::make_unique<ChainSession>(chains_, overrides_, paths_, registries_, o_.seed);
         const bool built = rc == 0 && session_->build(input_.width, input_.height, input_.encoding);
         if (rc != 0) {
             // the scene did not load: reported above

@@ -78,6 +78,30 @@ TEST(ViewerTest, TheScreenshotEqualsTheCommandLinesOutput) {
     }
 }
 
+TEST(ViewerTest, EveryEffectOfTheLibraryShowsWhatPpfxApplyWrites) {
+    REQUIRE_XVFB();
+    const fs::path dir = scratchDir("viewer-effects");
+    const std::string photo = (testDataDir() / "sample.png").string();
+    int compared = 0;
+    for (const auto& e : fs::directory_iterator(sourceDir() / "effects")) {
+        if (e.path().extension() != ".pp") {
+            continue;
+        }
+        const std::string name = e.path().stem().string();
+        const fs::path shot = dir / (name + "-view.png");
+        const fs::path ref = dir / (name + "-apply.png");
+        const ProcessResult v =
+            runViewer({photo, e.path().string(), "--frames", "3", "--screenshot", shot.string()});
+        ASSERT_EQ(v.exitCode, 0) << name << ": " << v.err;
+        const ProcessResult a =
+            runPpfx({"apply", e.path().string(), "-i", photo, "-o", ref.string(), "--frame", "2", "-q"});
+        ASSERT_EQ(a.exitCode, 0) << name << ": " << a.err;
+        EXPECT_TRUE(samePixels(shot, ref)) << name;
+        ++compared;
+    }
+    EXPECT_EQ(compared, 41);
+}
+
 TEST(ViewerTest, AnEditedMaterialShowsAndABrokenOneKeepsTheLastGoodImage) {
     REQUIRE_XVFB();
     const fs::path dir = scratchDir("viewer-reload");
@@ -124,6 +148,10 @@ TEST(ViewerTest, AnEditedMaterialShowsAndABrokenOneKeepsTheLastGoodImage) {
     EXPECT_EQ(kept["output"], green["output"]) << "the last good chain stays on screen";
     const nlohmann::json good = readJson(dir / "good.json");
     EXPECT_EQ(good["reloads"], 1);
+    // The watcher polls five times a second: the edit shows well within a second.
+    EXPECT_LT(good["lastReloadMs"].get<double>(), 1000.0);
+    std::printf("[  error   ] hot reload: %.0f ms from the edit to a frame of the reloaded chain\n",
+                good["lastReloadMs"].get<double>());
     EXPECT_EQ(good["overlay"], "");
     const nlohmann::json broken = readJson(dir / "broken.json");
     EXPECT_EQ(broken["failedReloads"], 1);
@@ -272,6 +300,36 @@ TEST(ViewerTest, TunedValuesAreSavedIntoTheirElementsAndTheRestOfTheFileStays) {
     EXPECT_GE(saved["reloads"].get<int>(), 1);
     EXPECT_EQ(readJson(dir / "reloaded.json")["output"], readJson(dir / "edited.json")["output"])
         << "the reloaded files hold the tuned values";
+}
+
+TEST(ViewerTest, DroppedFilesAddChainsAndReplaceTheInput) {
+    REQUIRE_XVFB();
+    const fs::path dir = scratchDir("viewer-drop");
+    writeFile(dir / "notes.txt", "not an image\n");
+    const std::string photo = (testDataDir() / "sample.png").string();
+    const std::string hdr = (testDataDir() / "sample-hdr.exr").string();
+    writeFile(dir / "s.txt", "probe 5 5 plain.json\ndrop " + effect("Inverse.pp").string() +
+                                 "\nprobe 5 5 inverted.json\ndrop notes.txt\nstatus bad.json\ndrop " + hdr +
+                                 "\nstatus hdr.json\ndrop " + testScene("no-lights").string() +
+                                 "\nstatus scene.json\n");
+    const ProcessResult r = runViewer({photo, "--size", "64x36", "--script", "s.txt"}, dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json plain = readJson(dir / "plain.json");
+    const nlohmann::json inverted = readJson(dir / "inverted.json");
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(plain["output"][c], plain["input"][c]) << "no chain: the input as it is";
+        EXPECT_NEAR(inverted["output"][c].get<double>(), 1.0 - plain["input"][c].get<double>(), 1e-6);
+    }
+    const nlohmann::json bad = readJson(dir / "bad.json");
+    EXPECT_NE(bad["dropErrors"].get<std::string>().find("error["), std::string::npos) << bad.dump();
+    EXPECT_EQ(bad["input"], photo) << "a file that cannot be opened changes nothing";
+    const nlohmann::json h = readJson(dir / "hdr.json");
+    EXPECT_EQ(h["input"], hdr);
+    EXPECT_EQ(h["chains"].size(), 1u);
+    EXPECT_EQ(h["overlay"], "");
+    const nlohmann::json sc = readJson(dir / "scene.json");
+    EXPECT_EQ(sc["size"], nlohmann::json::array({64, 36}));
+    EXPECT_EQ(sc["overlay"], "");
 }
 
 TEST(ViewerTest, ABadScriptIsRefusedWithItsLine) {
