@@ -2,6 +2,7 @@
 #include "cli/Support.h"
 #include "gpu/ImageTransfer.h"
 #include "image/ImageFile.h"
+#include "image/NonFinite.h"
 #include "runtime/ChainInstance.h"
 #include "runtime/ChainLoader.h"
 
@@ -27,6 +28,7 @@ struct ApplyOptions {
     int jpegQuality = 95;
     int pngCompression = 6;
     bool quiet = false;
+    std::string nonFinite = "keep"; // keep, zero, error
 };
 
 std::optional<image::PixelType> depthFromName(const std::string& d) {
@@ -71,6 +73,10 @@ int runApply(const ApplyOptions& o, const CommonOptions& common) {
     image::ReadOptions ro;
     std::optional<image::Image> input = image::readImage(o.input, diags, ro);
     if (!input) {
+        return fail(kExitErrors);
+    }
+    // NaN and Inf are found and reported before any GPU work (docs/cli.md, "Non-finite pixels").
+    if (!image::applyNonFinitePolicy(*input, *image::nonFinitePolicyFromName(o.nonFinite), o.input, diags)) {
         return fail(kExitErrors);
     }
     image::PixelType outType = image::defaultOutputType(o.output, input->type);
@@ -173,6 +179,9 @@ Command addApplyCommand(CLI::App& root, CommonOptions& common) {
         ->check(CLI::Range(1, 100));
     cmd->add_option("--png-compression", o->pngCompression, "PNG zlib level 0-9 (default 6)")
         ->check(CLI::Range(0, 9));
+    cmd->add_option("--non-finite", o->nonFinite,
+                    "NaN/Inf input pixels (always counted and reported): keep (default), zero, error")
+        ->check(CLI::IsMember({"keep", "zero", "error"}));
     cmd->add_flag("-q,--quiet", o->quiet, "print nothing on success");
     addCommonOptions(*cmd, common);
     return {cmd, [o, &common] { return runApply(*o, common); }};

@@ -31,7 +31,8 @@ function(ppfx_add_cli_test_executable name labels)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_script})
 endfunction()
 
-ppfx_add_cli_test_executable(ppfx_cli_gl_tests "cli;gl" CliGlTests.cpp EffectLibraryCliTests.cpp RenderCliTests.cpp)
+ppfx_add_cli_test_executable(ppfx_cli_gl_tests "cli;gl" CliGlTests.cpp EffectLibraryCliTests.cpp RenderCliTests.cpp
+  NonFiniteCliTests.cpp)
 # The render tests write the project's scenes with ppfx-make-scenes.
 target_compile_definitions(ppfx_cli_gl_tests PRIVATE PPFX_MAKE_SCENES="$<TARGET_FILE:ppfx-make-scenes>")
 add_dependencies(ppfx_cli_gl_tests ppfx-make-scenes)
