@@ -3,9 +3,13 @@
 // filled.
 #include "cli/Support.h"
 #include "gpu/ImageTransfer.h"
+#include "image/ImageFile.h"
+#include "image/NonFinite.h"
 #include "runtime/ChainInstance.h"
 #include "runtime/ChainLoader.h"
 
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -22,6 +26,18 @@ struct ExplainOptions {
     bool noGpu = false;
     double time = 0.0;
     std::string inputSpace = "srgb";
+    std::string input;        // an image to run on instead of a black one
+    bool checkFinite = false; // find the first step that writes NaN or Inf
+};
+
+// The first non-finite value a step wrote, for --check-finite.
+struct FiniteCheck {
+    bool ran = false;
+    long long step = -1; // -1: every step's output was finite
+    int x = -1;          // top-left origin, as in files
+    int y = -1;
+    std::array<float, 4> value{};
+    std::uint64_t inputNonFinite = 0;
 };
 
 std::string numbers(const std::vector<double>& v) {
@@ -73,7 +89,20 @@ int runExplain(const ExplainOptions& o, const CommonOptions& common) {
         printDiagnostics(diags);
         return kExitErrors;
     }
-    const image::Encoding enc = o.inputSpace == "linear" ? image::Encoding::Linear : image::Encoding::Srgb;
+    std::optional<image::Image> inputImage;
+    if (!o.input.empty()) {
+        inputImage = image::readImage(o.input, diags);
+        if (!inputImage) {
+            printDiagnostics(diags);
+            return kExitErrors;
+        }
+        w = inputImage->width;
+        h = inputImage->height;
+    }
+    FiniteCheck check;
+    const image::Encoding enc = inputImage                 ? inputImage->encoding
+                                : o.inputSpace == "linear" ? image::Encoding::Linear
+                                                           : image::Encoding::Srgb;
     plan::PlanOptions po;
     po.outputSpace = enc == image::Encoding::Srgb ? plan::Space::Srgb : plan::Space::Linear;
     po.outputType = enc == image::Encoding::Srgb ? image::PixelType::U8 : image::PixelType::F16;
@@ -94,11 +123,40 @@ int runExplain(const ExplainOptions& o, const CommonOptions& common) {
             printDiagnostics(diags);
             return kExitErrors;
         }
-        image::Image black = image::Image::allocate(
-            w, h, 4, enc == image::Encoding::Srgb ? image::PixelType::U8 : image::PixelType::F16, enc);
-        gpu::TextureHandle tex = gpu::uploadImage(black);
+        image::Image source =
+            inputImage
+                ? *inputImage
+                : image::Image::allocate(
+                      w, h, 4, enc == image::Encoding::Srgb ? image::PixelType::U8 : image::PixelType::F16,
+                      enc);
+        gpu::TextureHandle tex = gpu::uploadImage(source);
         runtime::FrameTime ft;
         ft.time = o.time;
+        if (o.checkFinite) {
+            check.ran = true;
+            check.inputNonFinite = image::scanNonFinite(source).pixels;
+            inst->setStepObserver([&](std::size_t step, GLuint texture, int tw, int th) {
+                if (check.step >= 0) {
+                    return;
+                }
+                std::vector<float> px(static_cast<std::size_t>(tw) * th * 4);
+                glGetTextureImage(texture, 0, GL_RGBA, GL_FLOAT,
+                                  static_cast<GLsizei>(px.size() * sizeof(float)), px.data());
+                for (int yy = 0; yy < th && check.step < 0; ++yy) {
+                    for (int xx = 0; xx < tw; ++xx) {
+                        const float* v = &px[(static_cast<std::size_t>(yy) * tw + xx) * 4];
+                        if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]) ||
+                            !std::isfinite(v[3])) {
+                            check.step = static_cast<long long>(step);
+                            check.x = xx;
+                            check.y = th - 1 - yy;
+                            check.value = {v[0], v[1], v[2], v[3]};
+                            break;
+                        }
+                    }
+                }
+            });
+        }
         inst->render(tex.get(), ft, diags);
         thePlan = inst->plan();
         reports = inst->reports();
@@ -197,10 +255,44 @@ int runExplain(const ExplainOptions& o, const CommonOptions& common) {
     }
     j["classes"] = classes;
     j["targets"] = {{"count", thePlan.slots.size()}, {"bytes", thePlan.targetBytes()}};
+    // --check-finite: which step first wrote NaN or Inf, where, and what (the step's own output, read before
+    // a later step could reuse its target).
+    std::string finiteLine;
+    if (check.ran) {
+        nlohmann::json c{{"inputNonFinitePixels", check.inputNonFinite}};
+        if (check.step < 0) {
+            finiteLine = "check-finite: every step's output is finite";
+            c["firstStep"] = nullptr;
+        } else {
+            const plan::Step& s = thePlan.steps[static_cast<std::size_t>(check.step)];
+            const std::string what = s.kind == plan::StepKind::Pass
+                                         ? "pass " + std::to_string(s.pass) + " (" +
+                                               lc.passes[static_cast<std::size_t>(s.pass)].name() + ")"
+                                         : std::string(plan::stepKindName(s.kind));
+            char value[96];
+            std::snprintf(value, sizeof value, "%g %g %g %g", check.value[0], check.value[1], check.value[2],
+                          check.value[3]);
+            finiteLine = "check-finite: step " + std::to_string(check.step) + ", " + what +
+                         ", wrote the first non-finite value at " + std::to_string(check.x) + "," +
+                         std::to_string(check.y) + " (from the top-left): " + value;
+            c["firstStep"] = check.step;
+            c["pass"] = s.kind == plan::StepKind::Pass ? nlohmann::json(s.pass) : nlohmann::json(nullptr);
+            c["x"] = check.x;
+            c["y"] = check.y;
+        }
+        if (check.inputNonFinite > 0) {
+            finiteLine +=
+                "\n  (the input itself has " + std::to_string(check.inputNonFinite) + " non-finite pixel(s))";
+        }
+        j["checkFinite"] = c;
+    }
     if (o.json) {
         std::cout << j.dump(2) << "\n";
         printDiagnostics(diags);
         return kExitOk;
+    }
+    if (!finiteLine.empty()) {
+        std::cout << finiteLine << "\n";
     }
     std::cout << "input " << w << "x" << h << " (" << plan::spaceName(thePlan.inputSpace) << ") -> output "
               << thePlan.outputWidth << "x" << thePlan.outputHeight << "\n";
@@ -278,6 +370,10 @@ Command addExplainCommand(CLI::App& root, CommonOptions& common) {
     cmd->add_option("--input-space", o->inputSpace,
                     "encoding of the input: srgb (8-bit files) or linear (EXR/HDR)")
         ->check(CLI::IsMember({"srgb", "linear"}));
+    cmd->add_option("-i,--input", o->input,
+                    "run on this image (its size and encoding) instead of a black one");
+    cmd->add_flag("--check-finite", o->checkFinite,
+                  "name the first step that writes NaN or Inf, the pixel and the value");
     cmd->add_flag("--json", o->json, "print JSON");
     cmd->add_flag("--no-gpu", o->noGpu,
                   "plan only, without a GL context (TexelKernel and samplers unresolved)");

@@ -585,6 +585,9 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
             if (st.kind == plan::StepKind::Ingest && needRect.count(static_cast<int>(si)) != 0) {
                 makeTwin(static_cast<int>(si), slot.texture.get(), st.width, st.height, slot.internalFormat);
             }
+            if (observer_) {
+                observer_(si, slot.texture.get(), st.width, st.height);
+            }
             continue;
         }
         const LoadedPass& lp = chain_.passes[static_cast<std::size_t>(st.pass)];
@@ -676,6 +679,9 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
             }
         }
         glDrawArrays(GL_TRIANGLES, 0, 3);
+        if (observer_) {
+            observer_(si, slot.texture.get(), st.width, st.height);
+        }
     }
     glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);

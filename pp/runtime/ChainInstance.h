@@ -12,6 +12,7 @@
 #include "runtime/Registries.h"
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -73,6 +74,10 @@ public:
         bypassed_[pass] = bypassed;
     }
     [[nodiscard]] bool bypassed(std::size_t pass) const { return pass < bypassed_.size() && bypassed_[pass]; }
+    // Called after each step of render() with the step's index and the GL texture it wrote (width x height),
+    // before a later step may reuse that target: `ppfx explain --check-finite` reads every step's output.
+    using StepObserver = std::function<void(std::size_t step, GLuint texture, int width, int height)>;
+    void setStepObserver(StepObserver observer) { observer_ = std::move(observer); }
     // Wall milliseconds of each plan step in the last profiled frame (0 when not profiling).
     [[nodiscard]] const std::vector<double>& stepMilliseconds() const { return stepMs_; }
 
@@ -86,6 +91,7 @@ private:
     bool profiling_ = false;
     std::vector<double> stepMs_;
     std::vector<bool> bypassed_;
+    StepObserver observer_;
 };
 
 } // namespace ppfx::runtime

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <gtest/gtest.h>
 #include <limits>
+#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -78,6 +79,40 @@ TEST(NonFiniteTest, FiniteImagesSayNothing) {
                                      (dir / "o.exr").string(), "--non-finite", "error", "-q"});
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(r.err.find("PPI01"), std::string::npos) << r.err;
+}
+
+TEST(NonFiniteTest, ExplainCheckFiniteNamesTheFirstPassThatWritesNaN) {
+    const fs::path dir = scratchDir("nonfinite-explain");
+    // Pass 0 is harmless; pass 1 takes the square root of (red - 0.5), NaN wherever red < 0.5.
+    writeFile(dir / "sqrt.frag",
+              "#include \"common/postprocess.glsl\"\nuniform sampler2D SourceColor;\n"
+              "uniform float Offset;\nvoid main() {\n    vec4 c = texture(SourceColor, vTexCoord);\n"
+              "    fragColor = vec4(sqrt(c.r - Offset), c.g, c.b, 1.0);\n}\n");
+    writeFile(dir / "sqrt.mat",
+              "<?xml version=\"1.0\"?>\n<Material Version=\"1\">\n  <Shader Fragment=\"sqrt.frag\" />\n"
+              "  <Float Name=\"Offset\">0.5</Float>\n</Material>\n");
+    writeFile(dir / "c.pp",
+              "<?xml version=\"1.0\"?>\n<PostProcess Version=\"1\">\n"
+              "  <General TextureFormat=\"R32G32B32A32F\" />\n"
+              "  <Pass Material=\"PostProcess/ColorMonochrome.mat\" />\n  <Pass Material=\"sqrt.mat\" />\n"
+              "</PostProcess>\n");
+    const fs::path in = dir / "ramp.exr";
+    // Red rises from 0 at the left to 1 at the right: the first NaN is at the top-left pixel.
+    ASSERT_TRUE(writeTestImage(in, 8, 2, 3, image::PixelType::F32, image::Encoding::Linear,
+                               [](int x, int, int) { return static_cast<float>(x) / 7.0f; }));
+    const ProcessResult r =
+        runPpfx({"explain", (dir / "c.pp").string(), "-i", in.string(), "--check-finite", "--json"});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    ASSERT_TRUE(j.contains("checkFinite")) << r.out;
+    EXPECT_EQ(j["checkFinite"]["pass"], 1);
+    EXPECT_EQ(j["checkFinite"]["x"], 0);
+    EXPECT_EQ(j["checkFinite"]["inputNonFinitePixels"], 0);
+    // With the offset at 0 every value is finite, and the text form says so.
+    const ProcessResult ok = runPpfx(
+        {"explain", (dir / "c.pp").string(), "-i", in.string(), "--check-finite", "--set", "sqrt.Offset=0"});
+    ASSERT_EQ(ok.exitCode, 0) << ok.err;
+    EXPECT_NE(ok.out.find("check-finite: every step's output is finite"), std::string::npos) << ok.out;
 }
 
 } // namespace
