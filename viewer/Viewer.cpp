@@ -585,12 +585,8 @@ bool Viewer::screenshot(const std::string& path, Diagnostics& diags) {
     const image::PixelType sceneType = image::defaultOutputType(path, input_.type);
     if (scene_ && session_->chainFiles().empty()) {
         // The rendered image as `ppfx render -o` writes it: RGB, encoded for the file's convention.
-        image::Image rgba = deferred::readTextureRgba(sceneTex_, input_.width, input_.height);
-        rgba.encoding = input_.encoding;
-        const bool toSrgb = image::fileEncoding(sceneType) == image::Encoding::Srgb &&
-                            input_.encoding == image::Encoding::Linear;
-        image::Image out = deferred::convertForFile(deferred::selectChannels(rgba, 0, 3), sceneType, toSrgb);
-        out.encoding = toSrgb ? image::Encoding::Srgb : input_.encoding;
+        const image::Image out =
+            deferred::readRgbForFile(sceneTex_, input_.width, input_.height, input_.encoding, sceneType);
         image::WriteOptions wo;
         wo.type = sceneType;
         return image::writeImageAtomic(out, path, diags, wo);
@@ -605,10 +601,8 @@ bool Viewer::screenshot(const std::string& path, Diagnostics& diags) {
     po.outputType = outType;
     const image::Encoding fileEnc = image::fileEncoding(outType);
     po.outputSpace = fileEnc == image::Encoding::Srgb ? plan::Space::Srgb : plan::Space::Linear;
-    const bool inputAlpha = input_.channels == 2 || input_.channels == 4;
-    const bool chainAlpha = chain->passes.empty() || format::hasAlpha(chain->passes.back().format);
     // Scenes as `ppfx render` (RGB); images as `ppfx apply`.
-    const int channels = !scene_ && inputAlpha && chainAlpha && image::fileSupportsAlpha(path) ? 4 : 3;
+    const int channels = scene_ ? 3 : runtime::outputChannels(*chain, input_.channels, path);
     std::unique_ptr<runtime::ChainInstance> inst =
         runtime::ChainInstance::create(std::move(*chain), registries_, paths_, o_.seed, diags);
     if (!inst || !inst->prepare(input_.width, input_.height, input_.encoding, po, diags)) {

@@ -97,20 +97,6 @@ gpu::TextureHandle uploadMipmapped(const image::Image& img, GLenum internalForma
     return tex;
 }
 
-GLenum pixelGlType(image::PixelType t) {
-    switch (t) {
-    case image::PixelType::U8:
-        return GL_UNSIGNED_BYTE;
-    case image::PixelType::U16:
-        return GL_UNSIGNED_SHORT;
-    case image::PixelType::F16:
-        return GL_HALF_FLOAT;
-    case image::PixelType::F32:
-        return GL_FLOAT;
-    }
-    return GL_UNSIGNED_BYTE;
-}
-
 } // namespace
 
 SceneGpu::SceneGpu(const Scene& scene, bool gammaCorrection) : scene_(scene) {
@@ -126,7 +112,7 @@ SceneGpu::SceneGpu(const Scene& scene, bool gammaCorrection) : scene_(scene) {
         const SceneTexture& t = scene.textures()[i];
         const image::Image& img = t.image;
         TextureGpu& out = textures_[i];
-        const GLenum type = pixelGlType(img.type);
+        const GLenum type = gpu::glTypeFor(img.type);
         out.data = uploadMipmapped(img, gpu::internalFormatFor(img.type), type, img.pixels.data(), t.sampler,
                                    bytes_);
         if (!t.usedAsColour) {

@@ -1,6 +1,7 @@
 #include "gpu/TextureReadback.h"
 
 #include "image/Colour.h"
+#include "image/ImageFile.h"
 
 #include <cstring>
 #include <vector>
@@ -50,6 +51,17 @@ image::Image convertForFile(const image::Image& f32, image::PixelType type, bool
             }
         }
     }
+    return out;
+}
+
+image::Image readRgbForFile(GLuint texture, int width, int height, image::Encoding encoding,
+                            image::PixelType type) {
+    image::Image rgba = readTextureRgba(texture, width, height);
+    rgba.encoding = encoding;
+    const bool toSrgb =
+        image::fileEncoding(type) == image::Encoding::Srgb && encoding == image::Encoding::Linear;
+    image::Image out = convertForFile(selectChannels(rgba, 0, 3), type, toSrgb);
+    out.encoding = toSrgb ? image::Encoding::Srgb : encoding;
     return out;
 }
 

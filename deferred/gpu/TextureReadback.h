@@ -17,4 +17,9 @@ image::Image selectChannels(const image::Image& rgba, int first, int channels);
 // sRGB curve first.
 image::Image convertForFile(const image::Image& f32, image::PixelType type, bool toSrgb);
 
+// A texture's RGB as a file of `type` stores it (`ppfx render -o` and the viewer's scene screenshots): values
+// stored with `encoding`; linear values go through the sRGB curve when the file type's convention is sRGB.
+image::Image readRgbForFile(GLuint texture, int width, int height, image::Encoding encoding,
+                            image::PixelType type);
+
 } // namespace ppfx::deferred

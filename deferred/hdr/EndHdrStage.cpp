@@ -33,10 +33,6 @@ EndHdrSettings EndHdrSettings::fromPass(const RendererPassDef& def) {
     return s;
 }
 
-std::pair<int, int> EndHdrStage::bloomSize(int width, int height, double downscale) {
-    return DownscaleBlur::size(width, height, downscale);
-}
-
 Defines EndHdrStage::finalDefines(const EndHdrSettings& s) {
     Defines d;
     if (s.toneMapping) {

@@ -66,8 +66,6 @@ public:
     [[nodiscard]] std::size_t bytes() const;
     [[nodiscard]] const EndHdrSettings& settings() const { return settings_; }
 
-    // Bloom target size for an image size (floor(size / downscale), at least 1x1), without GL.
-    static std::pair<int, int> bloomSize(int width, int height, double downscale);
     // What the plan reports: variants by name.
     static Defines finalDefines(const EndHdrSettings& s);
     static bool bloomRuns(const EndHdrSettings& s) { return s.bloom && s.bloomFactor != 0.0; }

@@ -29,7 +29,7 @@ void plan(const PlanContext& ctx, PassPlan& p) {
         }
     }
     if (EndHdrStage::bloomRuns(s)) {
-        const auto [w, h] = EndHdrStage::bloomSize(ctx.width, ctx.height, s.bloomDownscale);
+        const auto [w, h] = DownscaleBlur::size(ctx.width, ctx.height, s.bloomDownscale);
         p.targets.push_back(targetSpec("EndHDR.bloomA", w, h, s.bloomFormat));
         p.targets.push_back(targetSpec("EndHDR.bloomB", w, h, s.bloomFormat));
     }

@@ -126,10 +126,7 @@ int runApply(const ApplyOptions& o, const CommonOptions& common) {
         ft.frame = static_cast<long long>(std::floor(o.time * o.fps));
     }
     gpu::TextureHandle tex = gpu::uploadImage(*input);
-    const bool inputAlpha = input->channels == 2 || input->channels == 4;
-    const auto& passes = inst->chain().passes;
-    const bool chainAlpha = passes.empty() || format::hasAlpha(passes.back().format);
-    const int channels = inputAlpha && chainAlpha && image::fileSupportsAlpha(o.output) ? 4 : 3;
+    const int channels = runtime::outputChannels(inst->chain(), input->channels, o.output);
     std::optional<image::Image> result = inst->run(tex.get(), ft, channels, outType, fileEnc, diags);
     if (!result) {
         return fail(kExitErrors);

@@ -249,11 +249,8 @@ int runRender(const RenderOptions& o, const CommonOptions& common) {
         if (inst) {
             result = inst->run(sr->image().texture.get(), ft, 3, outType, fileEnc, diags);
         } else {
-            image::Image rgba = deferred::readTextureRgba(sr->image().texture.get(), width, height);
-            rgba.encoding = imageEncoding;
-            const bool toSrgb = fileEnc == image::Encoding::Srgb && imageEncoding == image::Encoding::Linear;
-            result = deferred::convertForFile(deferred::selectChannels(rgba, 0, 3), outType, toSrgb);
-            result->encoding = toSrgb ? image::Encoding::Srgb : imageEncoding;
+            result =
+                deferred::readRgbForFile(sr->image().texture.get(), width, height, imageEncoding, outType);
         }
         if (!result) {
             return fail(kExitErrors);

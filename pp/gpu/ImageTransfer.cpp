@@ -6,20 +6,6 @@ namespace ppfx::gpu {
 
 namespace {
 
-GLenum glType(image::PixelType t) {
-    switch (t) {
-    case image::PixelType::U8:
-        return GL_UNSIGNED_BYTE;
-    case image::PixelType::U16:
-        return GL_UNSIGNED_SHORT;
-    case image::PixelType::F16:
-        return GL_HALF_FLOAT;
-    case image::PixelType::F32:
-        return GL_FLOAT;
-    }
-    return GL_UNSIGNED_BYTE;
-}
-
 GLenum glFormat(int channels) {
     switch (channels) {
     case 1:
@@ -34,6 +20,20 @@ GLenum glFormat(int channels) {
 }
 
 } // namespace
+
+GLenum glTypeFor(image::PixelType t) {
+    switch (t) {
+    case image::PixelType::U8:
+        return GL_UNSIGNED_BYTE;
+    case image::PixelType::U16:
+        return GL_UNSIGNED_SHORT;
+    case image::PixelType::F16:
+        return GL_HALF_FLOAT;
+    case image::PixelType::F32:
+        return GL_FLOAT;
+    }
+    return GL_UNSIGNED_BYTE;
+}
 
 GLenum internalFormatFor(image::PixelType t) {
     switch (t) {
@@ -59,8 +59,8 @@ TextureHandle uploadImage(const image::Image& img, GLenum target) {
                     img.pixels.data() + static_cast<std::size_t>(y) * row, row);
     }
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTextureSubImage2D(tex.get(), 0, 0, 0, img.width, img.height, glFormat(img.channels), glType(img.type),
-                        flipped.data());
+    glTextureSubImage2D(tex.get(), 0, 0, 0, img.width, img.height, glFormat(img.channels),
+                        glTypeFor(img.type), flipped.data());
     if (img.channels == 1) {
         const GLint swz[4] = {GL_RED, GL_RED, GL_RED, GL_ONE};
         glTextureParameteriv(tex.get(), GL_TEXTURE_SWIZZLE_RGBA, swz);
@@ -80,7 +80,7 @@ image::Image readFramebuffer(int width, int height, int channels, image::PixelTy
     image::Image img = image::Image::allocate(width, height, channels, type, encoding);
     std::vector<std::byte> raw(img.byteSize());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, glFormat(channels), glType(type), raw.data());
+    glReadPixels(0, 0, width, height, glFormat(channels), glTypeFor(type), raw.data());
     const std::size_t row = img.rowBytes();
     for (int y = 0; y < height; ++y) {
         std::memcpy(img.pixels.data() + static_cast<std::size_t>(y) * row,

@@ -16,6 +16,8 @@ namespace ppfx::gpu {
 TextureHandle uploadImage(const image::Image& img, GLenum target = GL_TEXTURE_2D);
 
 GLenum internalFormatFor(image::PixelType t);
+// The GL component type of a pixel type (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_HALF_FLOAT, GL_FLOAT).
+GLenum glTypeFor(image::PixelType t);
 
 // Reads the colour attachment of the bound read framebuffer into an image of the given type and channel count
 // (3 or 4), top-down.

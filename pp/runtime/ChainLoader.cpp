@@ -3,6 +3,7 @@
 #include "format/ChainParser.h"
 #include "format/MaterialParser.h"
 #include "format/ParameterParser.h"
+#include "image/ImageFile.h"
 
 #include <filesystem>
 #include <map>
@@ -297,6 +298,12 @@ std::optional<LoadedChain> loadChains(const std::vector<std::string>& chainFiles
         return std::nullopt;
     }
     return out;
+}
+
+int outputChannels(const LoadedChain& chain, int inputChannels, const std::string& outputPath) {
+    const bool inputAlpha = inputChannels == 2 || inputChannels == 4;
+    const bool chainAlpha = chain.passes.empty() || format::hasAlpha(chain.passes.back().format);
+    return inputAlpha && chainAlpha && image::fileSupportsAlpha(outputPath) ? 4 : 3;
 }
 
 } // namespace ppfx::runtime

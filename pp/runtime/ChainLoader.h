@@ -64,6 +64,10 @@ std::optional<LoadedChain> loadChains(const std::vector<std::string>& chainFiles
                                       const format::SearchPaths& paths, const Registries& registries,
                                       const std::vector<ParamOverride>& overrides, Diagnostics& diags);
 
+// The channels an output file gets from this chain (`ppfx apply` and the viewer's screenshot): 4 when the
+// input has alpha, the last pass's format keeps it (not R8G8B8) and the file type stores it; else 3.
+int outputChannels(const LoadedChain& chain, int inputChannels, const std::string& outputPath);
+
 // Applies one override to the chain (also used by the viewer). Reports PPR007 and returns false on error.
 bool applyOverride(LoadedChain& chain, const ParamOverride& o, Diagnostics& diags);
 
