@@ -585,8 +585,8 @@ bool Viewer::screenshot(const std::string& path, Diagnostics& diags) {
     const image::PixelType sceneType = image::defaultOutputType(path, input_.type);
     if (scene_ && session_->chainFiles().empty()) {
         // The rendered image as `ppfx render -o` writes it: RGB, encoded for the file's convention.
-        const image::Image out =
-            deferred::readRgbForFile(sceneTex_, input_.width, input_.height, input_.encoding, sceneType);
+        const image::Image out = deferred::readRgbForFile(sceneTex_, input_.width, input_.height,
+                                                          input_.encoding, sceneType, plan::kDitherAmplitude);
         image::WriteOptions wo;
         wo.type = sceneType;
         return image::writeImageAtomic(out, path, diags, wo);

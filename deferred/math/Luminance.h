@@ -24,7 +24,7 @@
 //  - The 1 x 1 result gives Lavg = (W > 0 ? exp(M) : kNeutralLuminance); the negative count is the
 //    remainder.
 //  - NaN/Inf tests in GLSL must survive the driver's optimiser, which may assume there are no NaNs (Mesa
-//    rewrites !(a <= b) as a > b): test the bits (shaders/deferred/finite.glsl), not comparisons.
+//    rewrites !(a <= b) as a > b): test the bits (shaders/common/finite.glsl), not comparisons.
 // Counts in float are exact up to 2^24 valid pixels per texel (an image of 16.7 Mpixel); above that the top
 // levels' weights round in their 24th bit, which moves the mean by far less than the float arithmetic
 // itself.

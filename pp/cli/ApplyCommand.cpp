@@ -29,6 +29,7 @@ struct ApplyOptions {
     int pngCompression = 6;
     bool quiet = false;
     std::string nonFinite = "keep"; // keep, zero, error
+    std::string dither = "on";      // on, off
 };
 
 std::optional<image::PixelType> depthFromName(const std::string& d) {
@@ -91,6 +92,7 @@ int runApply(const ApplyOptions& o, const CommonOptions& common) {
     }
     plan::PlanOptions po;
     po.outputType = outType;
+    po.dither = o.dither == "on";
     const image::Encoding fileEnc = image::fileEncoding(outType);
     po.outputSpace = o.outputSpace == "auto"
                          ? (fileEnc == image::Encoding::Srgb ? plan::Space::Srgb : plan::Space::Linear)
@@ -179,6 +181,9 @@ Command addApplyCommand(CLI::App& root, CommonOptions& common) {
     cmd->add_option("--non-finite", o->nonFinite,
                     "NaN/Inf input pixels (always counted and reported): keep (default), zero, error")
         ->check(CLI::IsMember({"keep", "zero", "error"}));
+    cmd->add_option("--dither", o->dither,
+                    "dither results quantized to 8 bits (output files, 8-bit targets): on (default), off")
+        ->check(CLI::IsMember({"on", "off"}));
     cmd->add_flag("-q,--quiet", o->quiet, "print nothing on success");
     addCommonOptions(*cmd, common);
     return {cmd, [o, &common] { return runApply(*o, common); }};

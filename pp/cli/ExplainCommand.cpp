@@ -66,6 +66,24 @@ const char* targetName(const plan::Step& s) {
     return format::textureFormatName(s.format);
 }
 
+// What the runtime does to the values the step writes (shaders/common/output.glsl).
+std::string outputRuleText(const plan::Step& s, bool wrapped) {
+    if (!wrapped) {
+        return "not applied (the shader has not exactly one vec4 output)";
+    }
+    if (s.outputLimit > 0.0) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "clamp to +-%.9g, NaN kept", s.outputLimit);
+        return buf;
+    }
+    if (s.ditherAmplitude > 0.0) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "dither +-%.2f of an 8-bit step", s.ditherAmplitude / 2.0);
+        return buf;
+    }
+    return "none";
+}
+
 std::string stepRef(int step) {
     return step < 0 ? "input image" : "step " + std::to_string(step);
 }
@@ -189,6 +207,9 @@ int runExplain(const ExplainOptions& o, const CommonOptions& common) {
                         {"slot", s.slot},
                         {"texture", s.rectOutput ? "rectangle" : "2d"}};
         js["space"] = plan::spaceName(s.space);
+        const bool wrapped = s.kind != plan::StepKind::Pass || !gpuUsed ||
+                             reports[static_cast<std::size_t>(s.pass)].outputRule;
+        js["output_rule"] = outputRuleText(s, wrapped);
         if (s.kind != plan::StepKind::Pass) {
             js["from"] = stepRef(s.source);
             js["conversion"] = std::string(plan::spaceName(s.fromSpace)) + " -> " + plan::spaceName(s.space);
@@ -311,6 +332,7 @@ int runExplain(const ExplainOptions& o, const CommonOptions& common) {
         std::cout << "\n  target: " << t["width"].get<int>() << "x" << t["height"].get<int>() << " "
                   << t["format"].get<std::string>() << ", " << js["space"].get<std::string>() << ", slot "
                   << t["slot"].get<int>() << " (" << t["texture"].get<std::string>() << ")\n";
+        std::cout << "  output rule: " << js["output_rule"].get<std::string>() << "\n";
         if (!js.contains("name")) {
             std::cout << "  reads: " << js["from"].get<std::string>() << ", converts "
                       << js["conversion"].get<std::string>() << "\n";

@@ -34,6 +34,7 @@ struct RenderOptions {
     bool planOnly = false;
     bool json = false;
     bool quiet = false;
+    std::string dither = "on"; // on, off
 };
 
 struct Aov {
@@ -227,6 +228,7 @@ int runRender(const RenderOptions& o, const CommonOptions& common) {
         inst = runtime::ChainInstance::create(std::move(*chain), registries, paths, o.seed, diags);
         plan::PlanOptions po;
         po.outputType = outType;
+        po.dither = o.dither == "on";
         po.outputSpace = fileEnc == image::Encoding::Srgb ? plan::Space::Srgb : plan::Space::Linear;
         if (!inst || !inst->prepare(width, height, imageEncoding, po, diags)) {
             return fail(kExitErrors);
@@ -249,8 +251,8 @@ int runRender(const RenderOptions& o, const CommonOptions& common) {
         if (inst) {
             result = inst->run(sr->image().texture.get(), ft, 3, outType, fileEnc, diags);
         } else {
-            result =
-                deferred::readRgbForFile(sr->image().texture.get(), width, height, imageEncoding, outType);
+            result = deferred::readRgbForFile(sr->image().texture.get(), width, height, imageEncoding,
+                                              outType, o.dither == "on" ? plan::kDitherAmplitude : 0.0);
         }
         if (!result) {
             return fail(kExitErrors);
@@ -327,6 +329,9 @@ Command addRenderCommand(CLI::App& root, CommonOptions& common) {
                   "print the plan after rendering: passes, variants, targets, GPU times");
     cmd->add_flag("--plan-only", o->planOnly, "print the plan without rendering (no GPU needed)");
     cmd->add_flag("--json", o->json, "print the plan as JSON");
+    cmd->add_option("--dither", o->dither,
+                    "dither results quantized to 8 bits (output files, 8-bit targets): on (default), off")
+        ->check(CLI::IsMember({"on", "off"}));
     cmd->add_flag("-q,--quiet", o->quiet, "print nothing on success");
     addCommonOptions(*cmd, common);
     return {cmd, [o, &common] { return runRender(*o, common); }};

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ppfx::plan {
 
@@ -46,6 +47,37 @@ int scaledSize(int base, double cumulativeScale) {
         return 1;
     }
     return v > 2147483647.0 ? 2147483647 : static_cast<int>(v);
+}
+
+double targetFiniteLimit(const Step& st) {
+    switch (st.targetType) {
+    case TargetType::F16:
+        return 65504.0;
+    case TargetType::F32:
+        return static_cast<double>(std::numeric_limits<float>::max());
+    case TargetType::U8:
+    case TargetType::U16:
+        return 0.0;
+    case TargetType::Chain:
+        break;
+    }
+    switch (st.format) {
+    case format::TextureFormat::R16G16B16A16F:
+        return 65504.0;
+    case format::TextureFormat::R32G32B32A32F:
+        return static_cast<double>(std::numeric_limits<float>::max());
+    case format::TextureFormat::R8G8B8:
+    case format::TextureFormat::R8G8B8A8:
+        break;
+    }
+    return 0.0;
+}
+
+bool targetIsEightBit(const Step& st) {
+    if (st.targetType != TargetType::Chain) {
+        return st.targetType == TargetType::U8;
+    }
+    return st.format == format::TextureFormat::R8G8B8 || st.format == format::TextureFormat::R8G8B8A8;
 }
 
 std::size_t ChainPlan::targetBytes() const {
@@ -214,6 +246,10 @@ std::optional<ChainPlan> planChain(const runtime::LoadedChain& chain, int width,
             static_cast<std::size_t>(next.pass) < options.sampling.size()) {
             steps[i].rectOutput = options.sampling[static_cast<std::size_t>(next.pass)].sourceRect;
         }
+    }
+    for (Step& st : steps) {
+        st.outputLimit = targetFiniteLimit(st);
+        st.ditherAmplitude = options.dither && targetIsEightBit(st) ? kDitherAmplitude : 0.0;
     }
     // Slots: reuse a free target of the same size and format; a target is free once its owner's last reader
     // ran.

@@ -47,7 +47,16 @@ struct Step {
     double scaleX = 1.0;                       // this pass's own ScaleX/ScaleY
     double scaleY = 1.0;
     bool rectOutput = false; // the next step samples this output through a sampler2DRect
+    // The output rule (shaders/common/output.glsl): the largest finite magnitude the target stores, to which
+    // float targets clamp (0: no clamp), and the peak-to-peak dither of 8-bit targets in 8-bit steps (0:
+    // none).
+    double outputLimit = 0.0;
+    double ditherAmplitude = 0.0;
 };
+
+// The dither added before an 8-bit target rounds: at most +-0.48 of a step, so the stored value stays within
+// one step of the exact one.
+inline constexpr double kDitherAmplitude = 0.96;
 
 struct Slot {
     int width = 0;
@@ -69,7 +78,13 @@ struct PlanOptions {
     image::PixelType outputType = image::PixelType::U8;
     int maxTargetSize = 16384;          // the GPU's limit (the instance passes the real one)
     std::vector<PassSampling> sampling; // per pass; missing entries mean sampler2D
+    bool dither = true;                 // dither every step that writes an 8-bit target
 };
+
+// What a step's target stores: the limit of its float type (65504, FLT_MAX) or 0 for integer targets, and
+// whether it holds 8 bits per channel.
+double targetFiniteLimit(const Step& st);
+bool targetIsEightBit(const Step& st);
 
 struct ChainPlan {
     int inputWidth = 0;

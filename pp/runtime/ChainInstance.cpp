@@ -108,6 +108,20 @@ void setUniform(GLuint prog, const gpu::UniformInfo& u, const std::vector<double
     }
 }
 
+// The step's output rule (shaders/common/output.glsl). A shader the epilogue could not wrap has none of these
+// uniforms, and keeps its raw output.
+void setOutputRule(const gpu::Program& p, const plan::Step& st, std::size_t stepIndex) {
+    if (const gpu::UniformInfo* u = p.uniform("ppfx_OutputLimit")) {
+        glProgramUniform1f(p.get(), u->location, static_cast<float>(st.outputLimit));
+    }
+    if (const gpu::UniformInfo* u = p.uniform("ppfx_DitherAmplitude")) {
+        glProgramUniform1f(p.get(), u->location, static_cast<float>(st.ditherAmplitude));
+    }
+    if (const gpu::UniformInfo* u = p.uniform("ppfx_DitherSalt")) {
+        glProgramUniform1ui(p.get(), u->location, static_cast<GLuint>(stepIndex));
+    }
+}
+
 GLenum targetInternalFormat(const plan::Slot& s) {
     switch (s.targetType) {
     case plan::TargetType::U8:
@@ -240,8 +254,9 @@ std::unique_ptr<ChainInstance> ChainInstance::create(LoadedChain chain, const Re
         } else {
             auto v =
                 shader::preprocessShader(vs, shader::Stage::Vertex, sr.defines, paths, diags, sr.location);
+            // Every pass gets the runtime's output rule appended (shaders/common/epilogue.glsl).
             auto f = shader::preprocessShader(sr.fragment, shader::Stage::Fragment, sr.defines, paths, diags,
-                                              sr.location);
+                                              sr.location, "common/epilogue.glsl");
             if (v && f) {
                 if (auto p = gpu::Program::build(*v, *f, diags)) {
                     pg.program = std::make_shared<const gpu::Program>(std::move(*p));
@@ -581,6 +596,7 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
             if (const gpu::UniformInfo* u = cp.uniform("ppfx_Mode")) {
                 glProgramUniform1i(cp.get(), u->location, mode);
             }
+            setOutputRule(cp, st, si);
             glDrawArrays(GL_TRIANGLES, 0, 3);
             if (st.kind == plan::StepKind::Ingest && needRect.count(static_cast<int>(si)) != 0) {
                 makeTwin(static_cast<int>(si), slot.texture.get(), st.width, st.height, slot.internalFormat);
@@ -602,6 +618,7 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
         rep.defines = lp.material->shader.defines;
         rep.className = lp.def.className;
         rep.sourceRect = pg.sourceRect;
+        rep.outputRule = pg.program->uniform("ppfx_OutputLimit") != nullptr;
         rep.sceneRect = pg.sceneRect;
         const GLuint prog = pg.program->get();
         glUseProgram(prog);
@@ -678,6 +695,7 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
                 rep.textures.emplace_back(name, "rendered by class " + lp.def.className);
             }
         }
+        setOutputRule(*pg.program, st, si);
         glDrawArrays(GL_TRIANGLES, 0, 3);
         if (observer_) {
             observer_(si, slot.texture.get(), st.width, st.height);

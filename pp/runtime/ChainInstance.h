@@ -33,6 +33,9 @@ struct PassReport {
     bool sceneRect = false;
     std::vector<std::pair<std::string, std::vector<double>>> uniforms; // name -> values actually set
     std::vector<std::pair<std::string, std::string>> textures;         // sampler -> what was bound
+    // The runtime's output rule wraps the shader (false: the shader has not exactly one vec4 output, so its
+    // values reach the target raw).
+    bool outputRule = false;
 };
 
 class ChainInstance {

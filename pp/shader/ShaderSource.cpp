@@ -3,6 +3,7 @@
 #include "base/SourceText.h"
 
 #include <algorithm>
+#include <regex>
 #include <sstream>
 
 namespace ppfx::shader {
@@ -85,6 +86,25 @@ public:
         return ok;
     }
 
+    // Expands a file found in the shader roots (the runtime's own additions) as if the main file included
+    // it at its end.
+    bool append(const std::string& name, std::string_view prefix) {
+        std::optional<std::string> resolved = format::resolveFile(name, "", paths_.shaderRoots);
+        if (!resolved) {
+            diags_.error("PPS011", {},
+                         "the built-in shader '" + name +
+                             "' is not in any shader root; set PPFX_DATA_DIR or --data-dir to the ppfx data "
+                             "folder");
+            return false;
+        }
+        std::optional<SourceText> text = SourceText::load(*resolved, diags_, "PPS011", {});
+        if (!text) {
+            return false;
+        }
+        out_ << prefix;
+        return expand(*text, 1);
+    }
+
     std::string code() const { return out_.str(); }
     const std::vector<std::string>& files() const { return files_; }
 
@@ -136,37 +156,99 @@ private:
 
 } // namespace
 
+std::vector<std::string> vec4Outputs(const std::string& code) {
+    // Comments out, then the declarations at brace depth 0: "[layout(...)] out [precision] vec4 NAME;".
+    std::string plain;
+    plain.reserve(code.size());
+    for (std::size_t i = 0; i < code.size(); ++i) {
+        if (code.compare(i, 2, "//") == 0) {
+            i = code.find('\n', i);
+            if (i == std::string::npos) {
+                break;
+            }
+        } else if (code.compare(i, 2, "/*") == 0) {
+            i = code.find("*/", i + 2);
+            if (i == std::string::npos) {
+                break;
+            }
+            ++i;
+            plain += ' ';
+            continue;
+        }
+        plain += code[i];
+    }
+    std::vector<std::string> names;
+    static const std::regex decl(
+        R"(\bout\s+(?:(?:highp|mediump|lowp|flat|smooth)\s+)*vec4\s+([A-Za-z_]\w*)\s*;)");
+    int depth = 0;
+    std::size_t from = 0;
+    for (std::size_t i = 0; i <= plain.size(); ++i) {
+        const bool end = i == plain.size();
+        if (end || plain[i] == '{' || plain[i] == '}') {
+            if (depth == 0) {
+                const std::string part = plain.substr(from, i - from);
+                for (std::sregex_iterator it(part.begin(), part.end(), decl), e; it != e; ++it) {
+                    const std::string n = (*it)[1].str();
+                    if (std::find(names.begin(), names.end(), n) == names.end()) {
+                        names.push_back(n);
+                    }
+                }
+            }
+            if (!end) {
+                depth += plain[i] == '{' ? 1 : -1;
+                from = i + 1;
+            }
+        }
+    }
+    return names;
+}
+
 std::optional<ShaderSource>
 preprocessShaderText(const std::string& path, const std::string& text, Stage stage,
                      const std::vector<std::pair<std::string, std::string>>& defines,
-                     const format::SearchPaths& paths, Diagnostics& diags) {
+                     const format::SearchPaths& paths, Diagnostics& diags, const std::string& epilogue) {
+    Expander ex(paths, diags);
+    if (!ex.expand(SourceText(path, text), 0)) {
+        return std::nullopt;
+    }
+    std::string wrapped;
+    if (!epilogue.empty()) {
+        const std::vector<std::string> outputs = vec4Outputs(ex.code());
+        if (outputs.size() == 1) {
+            wrapped = outputs[0];
+            if (!ex.append(epilogue, "#undef main\n#define PPFX_OUTPUT " + wrapped + "\n")) {
+                return std::nullopt;
+            }
+        }
+    }
     std::ostringstream head;
     head << "#version 450 core\n";
     for (const auto& [name, value] : defines) {
         head << "#define " << name << " " << value << "\n";
     }
     head << (stage == Stage::Vertex ? "#define PPFX_VERTEX 1\n" : "#define PPFX_FRAGMENT 1\n");
-    Expander ex(paths, diags);
-    if (!ex.expand(SourceText(path, text), 0)) {
-        return std::nullopt;
+    if (!wrapped.empty()) {
+        head << "#define main ppfx_pass_main\n";
     }
     ShaderSource s;
     s.stage = stage;
     s.code = head.str() + ex.code();
     s.files = ex.files();
     s.defines = defines;
+    s.wrappedOutput = wrapped;
     return s;
 }
 
 std::optional<ShaderSource> preprocessShader(const std::string& path, Stage stage,
                                              const std::vector<std::pair<std::string, std::string>>& defines,
                                              const format::SearchPaths& paths, Diagnostics& diags,
-                                             const SourceLocation& requestedFrom) {
+                                             const SourceLocation& requestedFrom,
+                                             const std::string& epilogue) {
     std::optional<SourceText> text = SourceText::load(path, diags, "PPS011", requestedFrom);
     if (!text) {
         return std::nullopt;
     }
-    return preprocessShaderText(path, text->text(), stage, defines, paths, diags);
+    return preprocessShaderText(path, text->text(), stage, defines, paths, diags, epilogue);
 }
 
 } // namespace ppfx::shader

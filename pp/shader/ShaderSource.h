@@ -19,6 +19,9 @@ struct ShaderSource {
     std::string code;               // what the GL compiler gets
     std::vector<std::string> files; // source-string number -> file path (0 = the main file)
     std::vector<std::pair<std::string, std::string>> defines;
+    // With an epilogue: the name of the shader's one vec4 output, which the epilogue post-processes; empty
+    // when the shader has none or several, and then the epilogue was not added.
+    std::string wrappedOutput;
 };
 
 inline constexpr int kMaxIncludeDepth = 32;
@@ -27,15 +30,25 @@ inline constexpr int kMaxIncludeDepth = 32;
 // runtime writes "#version 450 core", then one #define per entry of defines, then PPFX_VERTEX or
 // PPFX_FRAGMENT. Errors: PPS001 include not found, PPS002 include cycle, PPS003 depth above kMaxIncludeDepth,
 // PPS007 malformed #include, PPS010 unsupported #version, PPS011 shader file unreadable.
+//
+// epilogue (a shader file name resolved in the shader roots, e.g. "common/epilogue.glsl"), if not empty: the
+// file's main is renamed ppfx_pass_main by a #define in the head, and the epilogue, appended after
+// "#undef main" and "#define PPFX_OUTPUT <the shader's vec4 output>", defines the real main. This is how the
+// runtime applies its output rule to every pass without the effect's cooperation. A shader without exactly
+// one vec4 output is left as it is (wrappedOutput stays empty).
 std::optional<ShaderSource> preprocessShader(const std::string& path, Stage stage,
                                              const std::vector<std::pair<std::string, std::string>>& defines,
                                              const format::SearchPaths& paths, Diagnostics& diags,
-                                             const SourceLocation& requestedFrom = {});
+                                             const SourceLocation& requestedFrom = {},
+                                             const std::string& epilogue = {});
 
 // Same, from text already in memory (tests, the built-in vertex shader).
 std::optional<ShaderSource>
 preprocessShaderText(const std::string& path, const std::string& text, Stage stage,
                      const std::vector<std::pair<std::string, std::string>>& defines,
-                     const format::SearchPaths& paths, Diagnostics& diags);
+                     const format::SearchPaths& paths, Diagnostics& diags, const std::string& epilogue = {});
+
+// The names of the global "out vec4 NAME;" declarations of preprocessed code (comments ignored), each once.
+std::vector<std::string> vec4Outputs(const std::string& code);
 
 } // namespace ppfx::shader

@@ -1,5 +1,6 @@
 // Built-in conversion between working spaces (ingest, convert and egress steps of a plan).
 #include "colour.glsl"
+#include "common/output.glsl"
 
 uniform sampler2D ppfx_Input;
 uniform int ppfx_Mode; // 0 copy, 1 sRGB -> linear, 2 linear -> sRGB, 3 copy resampled (nearest)
@@ -21,5 +22,5 @@ void main() {
     } else if (ppfx_Mode == 2) {
         c.rgb = ppfx_linearToSrgb(c.rgb);
     }
-    fragColor = c;
+    fragColor = ppfx_applyOutputRule(c);
 }

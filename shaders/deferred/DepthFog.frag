@@ -2,7 +2,7 @@
 // linear view depth over the far distance, written as (1 - f) * FogColor for the blend One,
 // OneMinusSrcAlpha. The background (depth 0) gets no fog in every mode. Variants: FOG_LINEAR, FOG_EXP,
 // FOG_EXP2.
-#include "deferred/finite.glsl"
+#include "common/finite.glsl"
 
 uniform sampler2D uRT1;
 uniform vec4 uFogColour;

@@ -3,7 +3,7 @@
 // (mean log(1e-4 + min(L, 65504)) of its valid pixels, valid count, non-finite count, background count).
 // BACKGROUND_MASK (the renderer without an environment): pixels where the GBuffer has no surface (depth 0)
 // are empty space, not dark light, and are left out and counted apart.
-#include "deferred/finite.glsl"
+#include "common/finite.glsl"
 
 uniform sampler2D uImage;
 uniform sampler2D uMask; // RT1

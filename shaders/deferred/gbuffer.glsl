@@ -3,7 +3,7 @@
 // operation (its tests bound the error of this exact arithmetic).
 #pragma once
 
-#include "deferred/finite.glsl"
+#include "common/finite.glsl"
 
 // P = ((2 uv - 1) * (ppfx_RayScale * z + ppfx_RayOffset), -z): perspective and orthographic cameras alike
 // (deferred/gpu/CameraState.h).

@@ -3,7 +3,7 @@
 // level floored at 1e-30, and Ls / Lw^2 evaluated as (Ls / Lw) / Lw so nothing overflows.
 #pragma once
 
-#include "deferred/finite.glsl"
+#include "common/finite.glsl"
 
 // Named as the EndHDR pass's parameters and the ColorEndHDR material's, so the renderer and the effect
 // library share these shaders.

@@ -464,6 +464,59 @@ TEST_F(SeedExampleTest, FrameAndFpsEqualTheTime) {
     EXPECT_GT(differingValues(*byFrame, *other), 0) << "frame 11 should differ from frame 10";
 }
 
+// The output rule's dither on a smooth HDR ramp: a float chain (ToneMap, half) written to an 8-bit PNG. The
+// exact values come from the same command writing float EXR. Plain rounding bands the ramp (each column's
+// average is off by up to half a step, RMS ~0.29); dithered, each column's average follows the exact value
+// while no pixel moves by more than one step.
+TEST_F(ApplyTest, DitherRemovesBandingFromASmoothHdrRamp) {
+    const int w = 512;
+    const int h = 64;
+    const fs::path in = dir_ / "ramp.exr";
+    ASSERT_TRUE(writeTestImage(in, w, h, 3, PixelType::F32, Encoding::Linear, [&](int x, int, int c) {
+        return (0.10f + 0.05f * static_cast<float>(x) / static_cast<float>(w)) * (c == 2 ? 0.5f : 1.0f);
+    }));
+    const auto exact = apply({effect("ToneMap.pp")}, in, dir_ / "exact.exr", {"--depth", "float"});
+    const auto plain = apply({effect("ToneMap.pp")}, in, dir_ / "plain.png", {"--dither", "off"});
+    const auto dithered = apply({effect("ToneMap.pp")}, in, dir_ / "dithered.png");
+    ASSERT_TRUE(exact && plain && dithered);
+    auto columnRms = [&](const image::Image& img, double& worstPixel) {
+        double sq = 0;
+        worstPixel = 0;
+        for (int x = 0; x < w; ++x) {
+            for (int c = 0; c < 3; ++c) {
+                double mean = 0;
+                double target = 0;
+                for (int y = 0; y < h; ++y) {
+                    const double e = 255.0 * std::clamp(image::linearToSrgb(exact->sample(x, y, c)), 0.0f, 1.0f);
+                    const double v = 255.0 * img.sample(x, y, c);
+                    worstPixel = std::max(worstPixel, std::fabs(v - e));
+                    mean += v;
+                    target += e;
+                }
+                sq += (mean - target) * (mean - target) / (static_cast<double>(h) * h);
+            }
+        }
+        return std::sqrt(sq / (3.0 * w));
+    };
+    double plainWorst = 0;
+    double ditherWorst = 0;
+    const double banded = columnRms(*plain, plainWorst);
+    const double smooth = columnRms(*dithered, ditherWorst);
+    std::printf(
+        "[  error   ] ramp column-mean RMS error: %.3f LSB plain, %.3f dithered (worst pixel %.3f, %.3f)\n",
+        banded, smooth, plainWorst, ditherWorst);
+    EXPECT_GT(banded, 0.2);
+    EXPECT_LT(smooth, 0.4 * banded);
+    EXPECT_LE(plainWorst, 0.51);
+    EXPECT_LE(ditherWorst, 1.0); // never more than one step from the exact value
+    // The switch is checked: a misspelt value is a usage error.
+    const std::vector<std::string> bad = {"apply", effect("ToneMap.pp").string(), "-i",       in.string(),
+                                          "-o",    (dir_ / "bad.png").string(),   "--dither", "yes"};
+    const ProcessResult r = runPpfx(bad);
+    EXPECT_EQ(r.exitCode, 2) << describe(bad, r);
+    EXPECT_FALSE(fs::exists(dir_ / "bad.png"));
+}
+
 TEST_F(ApplyTest, EffectWeightZeroGivesTheInputBack) {
     const fs::path in = dir_ / "in.png";
     ASSERT_TRUE(writeTestImage(in, kW, kH, 3, PixelType::U8, Encoding::Srgb, pattern8));
@@ -840,6 +893,24 @@ TEST(ExplainTest, TextOutput) {
     EXPECT_NE(r.out.find("64x32"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("ColorEdgeDetect.mat"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("TexelKernel[1] = 0.015625 0"), std::string::npos) << r.out;
+    // EdgeDetect is an 8-bit chain: its pass dithers.
+    EXPECT_NE(r.out.find("output rule: dither +-0.48 of an 8-bit step"), std::string::npos) << r.out;
+}
+
+TEST(ExplainTest, FloatTargetsShowTheirClamp) {
+    const std::vector<std::string> args = {"explain", effect("ToneMap.pp").string(), "--size", "16x8",
+                                           "--json"};
+    const ProcessResult r = runPpfx(args);
+    ASSERT_EQ(r.exitCode, 0) << describe(args, r);
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    bool sawPass = false;
+    for (const nlohmann::json& s : j["steps"]) {
+        if (s["kind"] == "pass") {
+            sawPass = true;
+            EXPECT_EQ(s["output_rule"], "clamp to +-65504, NaN kept") << s.dump();
+        }
+    }
+    EXPECT_TRUE(sawPass) << r.out;
 }
 
 } // namespace

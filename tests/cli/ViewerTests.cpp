@@ -192,12 +192,13 @@ TEST(ViewerTest, TheProbeReportsKnownValuesAndFlagsNaN) {
     EXPECT_FALSE(n["inputFinite"].get<bool>());
     EXPECT_EQ(n["input"][1], "NaN");
     // Inverse's one pass switched off passes its input through (Inverse is an 8-bit sRGB chain: the linear
-    // input arrives sRGB-encoded in 8 bits); on again, it inverts.
+    // input arrives sRGB-encoded in 8 bits, rounded with the output rule's dither: within 0.5 + 0.48 of a
+    // step); on again, it inverts.
     const nlohmann::json inverted = readJson(dir / "inverted.json");
     const nlohmann::json bypassed = readJson(dir / "bypassed.json");
     for (int c = 0; c < 3; ++c) {
         const double encoded = image::linearToSrgb(a["input"][c].get<double>());
-        EXPECT_NEAR(bypassed["output"][c].get<double>(), encoded, 0.5 / 255 + 1e-6) << c;
+        EXPECT_NEAR(bypassed["output"][c].get<double>(), encoded, 0.98 / 255 + 1e-6) << c;
         EXPECT_NEAR(inverted["output"][c].get<double>() + bypassed["output"][c].get<double>(), 1.0, 1e-6)
             << c;
     }

@@ -1,6 +1,6 @@
 // NaN and Inf tests by the bits. Comparisons cannot be trusted for this: GLSL compilers may assume there are
-// no NaNs and rewrite x != x as false or !(a <= b) as a > b (Mesa does), so every guard of the deferred
-// shaders that must see NaN uses these.
+// no NaNs and rewrite x != x as false or !(a <= b) as a > b (Mesa does), so every guard that must see NaN
+// (the deferred shaders', the runtime's output rule in output.glsl) uses these.
 #pragma once
 
 bool ppfx_isNan(float v) {
