@@ -5,7 +5,7 @@ PRESET_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 JOBS ?= $(shell nproc)
 DEMO_OUT ?= $(BUILD)/demo/sample-seed-example.png
 
-.PHONY: all setup configure build demo test gallery clean format
+.PHONY: all setup configure build demo test gallery accuracy clean format
 
 all: build
 
@@ -31,6 +31,11 @@ test: build
 # Renders every effect on the shipped photo and HDR image into docs/gallery/ (contact sheets + one image each).
 gallery: build
 	bash cmake/gallery.sh $(BUILD)
+
+# The work-precision report: every effect x TextureFormat x input against the float64 references, with GPU
+# times (docs/accuracy.md's generated block, docs/accuracy.csv, docs/accuracy.png).
+accuracy: build
+	$(BUILD)/pp/ppfx accuracy --csv docs/accuracy.csv --markdown docs/accuracy.md --plot docs/accuracy.png
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.h')

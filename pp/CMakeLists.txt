@@ -1,4 +1,5 @@
-# The engine library: one folder per stage (base, format, plan, gpu, image, runtime, reference) and the CLI.
+# The engine library: one folder per stage (base, format, plan, gpu, image, runtime, reference), the accuracy
+# report (accuracy) and the CLI.
 file(GLOB PPFX_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/base/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/format/*.cpp
@@ -7,7 +8,8 @@ file(GLOB PPFX_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/runtime/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/accuracy/*.cpp)
 
 add_library(ppfx_core STATIC ${PPFX_CORE_SOURCES})
 target_include_directories(ppfx_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

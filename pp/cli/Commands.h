@@ -30,5 +30,6 @@ Command addCheckCommand(CLI::App& root, CommonOptions& common);
 Command addApplyCommand(CLI::App& root, CommonOptions& common);
 Command addExplainCommand(CLI::App& root, CommonOptions& common);
 Command addRenderCommand(CLI::App& root, CommonOptions& common);
+Command addAccuracyCommand(CLI::App& root, CommonOptions& common);
 
 } // namespace ppfx::cli

@@ -9,10 +9,9 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", "ppfx 0.1.0");
     ppfx::cli::CommonOptions common;
     std::vector<ppfx::cli::Command> commands = {
-        ppfx::cli::addCheckCommand(app, common),
-        ppfx::cli::addApplyCommand(app, common),
-        ppfx::cli::addExplainCommand(app, common),
-        ppfx::cli::addRenderCommand(app, common),
+        ppfx::cli::addCheckCommand(app, common),    ppfx::cli::addApplyCommand(app, common),
+        ppfx::cli::addExplainCommand(app, common),  ppfx::cli::addRenderCommand(app, common),
+        ppfx::cli::addAccuracyCommand(app, common),
     };
     try {
         app.parse(argc, argv);

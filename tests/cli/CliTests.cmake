@@ -1,6 +1,6 @@
 # End-to-end tests of the ppfx command: GoogleTest executables that run the built ppfx binary as a child
 # process. Included by tests/CMakeLists.txt (so CMAKE_CURRENT_SOURCE_DIR is tests/).
-#   ppfx_cli_gl_tests   apply, check --compile, explain with a GL context   labels "cli;gl"
+#   ppfx_cli_gl_tests   apply, check --compile, explain, accuracy with a GL context   labels "cli;gl"
 #   ppfx_cli_cpu_tests  usage, check, explain --no-gpu, no-GPU exit codes    labels "cli;cpu"
 set(PPFX_CLI_TEST_DIR ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 set(PPFX_CLI_COMMON_SOURCES
@@ -32,7 +32,7 @@ function(ppfx_add_cli_test_executable name labels)
 endfunction()
 
 ppfx_add_cli_test_executable(ppfx_cli_gl_tests "cli;gl" CliGlTests.cpp EffectLibraryCliTests.cpp RenderCliTests.cpp
-  NonFiniteCliTests.cpp)
+  NonFiniteCliTests.cpp AccuracyCliTests.cpp)
 # The render tests write the project's scenes with ppfx-make-scenes.
 target_compile_definitions(ppfx_cli_gl_tests PRIVATE PPFX_MAKE_SCENES="$<TARGET_FILE:ppfx-make-scenes>")
 add_dependencies(ppfx_cli_gl_tests ppfx-make-scenes)
