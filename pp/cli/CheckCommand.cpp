@@ -1,5 +1,7 @@
 // ppfx check FILE...: validates chains and materials and prints every problem at once, gcc-style.
+#include "accuracy/PrecisionAdvice.h"
 #include "cli/Support.h"
+#include "effects/DeferredClasses.h"
 #include "format/MaterialParser.h"
 #include "runtime/ChainInstance.h"
 #include "runtime/ChainLoader.h"
@@ -16,6 +18,7 @@ namespace {
 struct CheckOptions {
     std::vector<std::string> files;
     bool compile = false;
+    bool noPrecision = false;
 };
 
 void preprocessMaterialShaders(const format::MaterialDef& m, const format::SearchPaths& paths,
@@ -32,6 +35,10 @@ int runCheck(const CheckOptions& o, const CommonOptions& common) {
     const format::SearchPaths paths = searchPaths(common);
     const runtime::Registries registries = builtinRegistries();
     Diagnostics diags;
+    reference::ReferenceRegistry references;
+    reference::registerBuiltinReferences(references);
+    deferred::registerDeferredReferences(references);
+    const accuracy::PrecisionAdvisor advisor(references, registries);
     std::unique_ptr<gpu::EglContext> context;
     if (o.compile) {
         context = makeContext(common, diags);
@@ -47,6 +54,9 @@ int runCheck(const CheckOptions& o, const CommonOptions& common) {
                 runtime::loadChains({file}, paths, registries, {}, diags);
             if (!chain) {
                 continue;
+            }
+            if (!o.noPrecision) {
+                advisor.advise(*chain, diags);
             }
             if (context) {
                 runtime::ChainInstance::create(std::move(*chain), registries, paths, 0, diags);
@@ -82,6 +92,8 @@ Command addCheckCommand(CLI::App& root, CommonOptions& common) {
         root.add_subcommand("check", "validate .pp chains and .mat materials (exit 0 clean, 1 errors)");
     cmd->add_option("files", opts->files, "chain (.pp) and material (.mat) files")->required();
     cmd->add_flag("--compile", opts->compile, "also compile and link every shader on the GPU");
+    cmd->add_flag("--no-precision", opts->noPrecision,
+                  "skip the precision advice (PPC030: 8-bit intermediates whose steps later passes amplify)");
     addCommonOptions(*cmd, common);
     return {cmd, [opts, &common] { return runCheck(*opts, common); }};
 }

@@ -98,6 +98,60 @@ TEST(CheckTest, EveryShippedChainIsClean) {
         const ProcessResult r = runPpfx(args);
         EXPECT_EQ(r.exitCode, 0) << describe(args, r);
         EXPECT_EQ(r.err.find("error["), std::string::npos) << describe(args, r);
+        // No warning either, the precision advice included: no shipped chain amplifies an 8-bit intermediate
+        // into bands (Bloom, Glow and EdgeGlow come closest, at 1.1 to 1.2 steps).
+        EXPECT_EQ(r.err.find("warning["), std::string::npos) << describe(args, r);
+    }
+}
+
+// The precision advice (PPC030): an 8-bit intermediate whose steps a later pass amplifies is reported at that
+// pass, with the measured cost; the same passes in a float chain, or a pass that does not amplify, are not.
+TEST(CheckTest, PrecisionAdviceWarnsWhereAnEightBitIntermediateWillBand) {
+    const fs::path dir = scratchDir("check-precision");
+    auto chain = [&](const std::string& name, const std::string& format, const std::string& second,
+                     const std::string& weight = "3") {
+        return writeFile(dir / name, "<?xml version=\"1.0\"?>\n<PostProcess Version=\"1\">\n"
+                                     "  <General TextureFormat=\"" +
+                                         format +
+                                         "\" />\n"
+                                         "  <Pass Material=\"PostProcess/ColorMonochrome.mat\" />\n"
+                                         "  <Pass Material=\"PostProcess/" +
+                                         second +
+                                         ".mat\">\n"
+                                         "    <Float Name=\"EffectWeight\">" +
+                                         weight +
+                                         "</Float>\n"
+                                         "  </Pass>\n"
+                                         "</PostProcess>\n")
+            .string();
+    };
+    const std::string sharp = chain("sharp.pp", "R8G8B8", "ColorLaplaceSharpen");
+    const std::vector<std::string> args = {"check", sharp};
+    const ProcessResult r = runPpfx(args);
+    EXPECT_EQ(r.exitCode, 0) << describe(args, r); // advice, not an error
+    EXPECT_NE(r.err.find("sharp.pp:5:3: warning[PPC030]"), std::string::npos) << describe(args, r);
+    EXPECT_NE(
+        r.err.find("ColorLaplaceSharpen amplifies the 8-bit steps of ColorMonochrome's target (line 4)"),
+        std::string::npos)
+        << describe(args, r);
+    // The measured numbers: Laplace sharpening with weight 3 turns half-step rounding into several steps; a
+    // half-float intermediate costs under one.
+    std::smatch m;
+    const std::regex numbers(R"(up to ([0-9.]+) 8-bit steps at the output \(([0-9.]+) with a half-float)");
+    ASSERT_TRUE(std::regex_search(r.err, m, numbers)) << r.err;
+    EXPECT_GT(std::stod(m[1].str()), 2.0);
+    EXPECT_LT(std::stod(m[2].str()), 1.0);
+    EXPECT_EQ(r.err.find("warning[", r.err.find("warning[") + 1), std::string::npos) << "one warning only";
+
+    // Quiet: a float chain; Sepia at EffectWeight 1 (at 3 it extrapolates, a gain too, and is reported at 1.6
+    // steps); the switch.
+    for (const std::vector<std::string>& quiet :
+         {std::vector<std::string>{"check", chain("float.pp", "R16G16B16A16F", "ColorLaplaceSharpen")},
+          std::vector<std::string>{"check", chain("mild.pp", "R8G8B8", "ColorSepia", "1")},
+          std::vector<std::string>{"check", sharp, "--no-precision"}}) {
+        const ProcessResult q = runPpfx(quiet);
+        EXPECT_EQ(q.exitCode, 0) << describe(quiet, q);
+        EXPECT_EQ(q.err.find("PPC030"), std::string::npos) << describe(quiet, q);
     }
 }
 
