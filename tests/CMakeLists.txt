@@ -21,5 +21,23 @@ ppfx_test_executable(ppfx_unit_tests "cpu" ${PPFX_UNIT_TESTS})
 file(GLOB PPFX_GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)
 ppfx_test_executable(ppfx_gl_tests "gl" ${PPFX_GL_TESTS})
 
+# More labels for the tests of an executable whose names match a regular expression. gtest_discover_tests
+# flattens a list given in PROPERTIES (LABELS "gl;stiff" would become LABELS gl plus a stray property), so the
+# labels are set by a script ctest includes after the discovered tests (as cli/CliTests.cmake does).
+function(ppfx_label_tests target regex labels)
+  set(label_script ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake)
+  file(WRITE ${label_script}
+    "foreach(t IN LISTS ${target}_TESTS)\n"
+    "  if(t MATCHES \"${regex}\")\n"
+    "    set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${labels}\")\n"
+    "  endif()\n"
+    "endforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_script})
+endfunction()
+
+# The stiff and extreme suite (gl/StiffSuiteGLTest.cpp, docs/stability.md): labels "gl;stiff", so
+# `ctest -L stiff` runs just that layer.
+ppfx_label_tests(ppfx_gl_tests "/StiffSuite" "gl;stiff")
+
 # End-to-end tests of the ppfx command: each script in cli/ is one CTest test.
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/CliTests.cmake OPTIONAL)

@@ -119,8 +119,15 @@ RefImage posterize(const ReferenceInputs& in) {
     return colourMap(in, [&](const Rgba& c, int, int, double, double) {
         std::array<double, 3> out{};
         for (int k = 0; k < 3; ++k) {
-            // Negative values mirror positive ones: levels cut towards zero.
-            const double level = std::floor(std::pow(std::fabs(c[k]), g) * n) / n;
+            // Negative values mirror positive ones: levels cut towards zero. From |c|^g n = 2^23 on, the
+            // levels are finer than the shader's float precision: the channel is kept (the shader's rule; it
+            // also keeps the power from overflowing).
+            const double scaled = std::pow(std::fabs(c[k]), g) * n;
+            if (scaled >= 8388608.0) {
+                out[k] = c[k];
+                continue;
+            }
+            const double level = std::floor(scaled) / n;
             out[k] = std::copysign(std::pow(level, 1.0 / g), c[k]);
         }
         return out;
