@@ -35,11 +35,7 @@ float ppfx_ditherOffset(uvec2 pixel, uint salt) {
 
 vec4 ppfx_applyOutputRule(vec4 c) {
     if (ppfx_OutputLimit > 0.0) {
-        for (int i = 0; i < 4; ++i) {
-            if (!ppfx_isNan(c[i])) {
-                c[i] = clamp(c[i], -ppfx_OutputLimit, ppfx_OutputLimit);
-            }
-        }
+        c = ppfx_saturateKeepNan(c, ppfx_OutputLimit);
     }
     if (ppfx_DitherAmplitude > 0.0) {
         c += vec4(ppfx_ditherOffset(uvec2(gl_FragCoord.xy), ppfx_DitherSalt) * ppfx_DitherAmplitude / 255.0);

@@ -1,7 +1,8 @@
 // Multiplicative combine: rgb = mix(SceneColor, SceneColor * SourceColor, EffectWeight) (float-weight bilinear,
 // as a scaled pass may magnify SourceColor). Alpha is the scene's. Products beyond the float range saturate at
-// +-3e38.
+// +-3e38; NaN stays NaN.
 #include "common/postprocess.glsl"
+#include "common/finite.glsl"
 #include "postprocess/BlurFamilySampling.glsl"
 
 uniform sampler2D SourceColor;
@@ -11,6 +12,6 @@ uniform float EffectWeight;
 void main() {
     vec4 scene = blur_sample(SceneColor);
     vec4 s = blur_sample(SourceColor);
-    vec3 product = clamp(scene.rgb * s.rgb, -3.0e38, 3.0e38);
-    fragColor = vec4(clamp(mix(scene.rgb, product, EffectWeight), -3.0e38, 3.0e38), scene.a);
+    vec3 product = ppfx_saturateKeepNan(scene.rgb * s.rgb, 3.0e38);
+    fragColor = vec4(ppfx_saturateKeepNan(mix(scene.rgb, product, EffectWeight), 3.0e38), scene.a);
 }
