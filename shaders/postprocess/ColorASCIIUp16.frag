@@ -23,5 +23,5 @@ void main() {
     float len = length(cell);
     vec3 direction = len > 1e-6 ? cell / len : vec3(0.57735027);
     vec4 scene = ppfx_bilinearClamp(SceneColor, vTexCoord);
-    fragColor = vec4(mix(scene.rgb, glyph * 1.5 * direction, EffectWeight), scene.a);
+    fragColor = vec4(ppfx_blend(scene.rgb, glyph * 1.5 * direction, EffectWeight), scene.a);
 }

@@ -17,5 +17,5 @@ void main() {
     vec3 bleached = mix(multiplied, screened, blend);
     float amount = Opacity * c.a;
     vec3 result = amount * bleached + (1.0 - amount) * c.rgb;
-    fragColor = vec4(mix(c.rgb, result, EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, result, EffectWeight), c.a);
 }

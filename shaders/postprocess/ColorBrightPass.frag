@@ -23,6 +23,6 @@ void main() {
 #ifdef GLOW_MASK
     fragColor = vec4(bright * clamp(1.0 - c.a, 0.0, 1.0), 1.0);
 #else
-    fragColor = vec4(mix(c.rgb, bright, EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, bright, EffectWeight), c.a);
 #endif
 }

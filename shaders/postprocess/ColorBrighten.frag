@@ -14,5 +14,5 @@ void main() {
     vec4 c = ppfx_texelAtPixel(SourceColor, vTexCoord, TargetDimension);
     vec3 blended = c.rgb * (1.0 - Opacity) + BlendColor * Opacity;
     vec3 result = min(blended, max(c.rgb, vec3(1.0)));
-    fragColor = vec4(mix(c.rgb, result, EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, result, EffectWeight), c.a);
 }

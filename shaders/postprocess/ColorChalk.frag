@@ -13,5 +13,5 @@ void main() {
     vec3 a = texture(SourceColor, vTexCoord + TexelKernel[0]).rgb;
     vec3 b = texture(SourceColor, vTexCoord + TexelKernel[1]).rgb;
     vec3 o = c.rgb - a * ColorScale.x + b * ColorScale.y;
-    fragColor = vec4(mix(c.rgb, o, EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, o, EffectWeight), c.a);
 }

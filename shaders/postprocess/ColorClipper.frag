@@ -13,5 +13,5 @@ uniform float EffectWeight;
 void main() {
     vec4 c = ppfx_texelAtPixel(SourceColor, vTexCoord, TargetDimension);
     vec3 clipped = min(max(c.rgb, MinColor.rgb), MaxColor.rgb);
-    fragColor = vec4(mix(c.rgb, clipped, EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, clipped, EffectWeight), c.a);
 }

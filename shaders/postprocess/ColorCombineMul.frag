@@ -13,5 +13,5 @@ void main() {
     vec4 scene = blur_sample(SceneColor);
     vec4 s = blur_sample(SourceColor);
     vec3 product = ppfx_saturateKeepNan(scene.rgb * s.rgb, 3.0e38);
-    fragColor = vec4(ppfx_saturateKeepNan(mix(scene.rgb, product, EffectWeight), 3.0e38), scene.a);
+    fragColor = vec4(ppfx_saturateKeepNan(ppfx_blend(scene.rgb, product, EffectWeight), 3.0e38), scene.a);
 }

@@ -16,5 +16,5 @@ void main() {
     float v = gl_FragCoord.y / max(TargetDimension.y, 1.0);
     float a = ColorScaleY * v;
     vec3 bars = 2.0 * vec3(sin(1000.0 * a + Timer), cos(2000.0 * a + Timer), sin(3000.0 * a + Timer));
-    fragColor = vec4(mix(c.rgb, c.rgb * bars, EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, c.rgb * bars, EffectWeight), c.a);
 }

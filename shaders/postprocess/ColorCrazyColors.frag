@@ -24,5 +24,5 @@ void main() {
     vec3 ax = u.x * ColorOffsetX - Timer * ColorSpeedX;
     vec3 waveY = ColorScaleY * vec3(sin(ay.r), cos(ay.g), sin(ay.b));
     vec3 waveX = ColorScaleX * vec3(cos(ax.r), sin(ax.g), sin(ax.b));
-    fragColor = vec4(mix(c.rgb, c.rgb * waveY * waveX, EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, c.rgb * waveY * waveX, EffectWeight), c.a);
 }

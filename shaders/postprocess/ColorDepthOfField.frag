@@ -36,5 +36,5 @@ void main() {
         weights += w;
     }
     vec3 blurred = weights > 1e-6 / float(TAPS) ? sum / weights : centre.rgb;
-    fragColor = vec4(mix(centre.rgb, blurred, EffectWeight), centre.a);
+    fragColor = vec4(ppfx_blend(centre.rgb, blurred, EffectWeight), centre.a);
 }

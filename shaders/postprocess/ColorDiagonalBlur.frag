@@ -16,5 +16,5 @@ void main() {
     }
     // ColorScale 0 would divide by zero: the quotient is then taken as 0 (no Inf or NaN).
     vec3 o = ColorScale != 0.0 ? sum / ColorScale : vec3(0.0);
-    fragColor = vec4(mix(c.rgb, o, EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, o, EffectWeight), c.a);
 }

@@ -17,5 +17,5 @@ void main() {
         sum += (abs(c.rgb - n) - 0.5) * 1.2 + 0.5;
     }
     float e = 5.0 * clamp(dot(LuminanceConvert, sum), 0.0, 1.0);
-    fragColor = vec4(mix(c.rgb, vec3(e), EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, vec3(e), EffectWeight), c.a);
 }

@@ -15,5 +15,5 @@ void main() {
     vec3 b = texture(SourceColor, vTexCoord + TexelKernel[1]).rgb;
     vec3 o = StartColor - a * ColorScale.x + b * ColorScale.y;
     float grey = (o.r + o.g + o.b) / 3.0;
-    fragColor = vec4(mix(c.rgb, vec3(grey), EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, vec3(grey), EffectWeight), c.a);
 }

@@ -10,5 +10,5 @@ uniform float EffectWeight;
 
 void main() {
     vec4 c = ppfx_texelAtPixel(SourceColor, vTexCoord, TargetDimension);
-    fragColor = vec4(mix(c.rgb, c.rgb * Filter.rgb, EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, c.rgb * Filter.rgb, EffectWeight), c.a);
 }

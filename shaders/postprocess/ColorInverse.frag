@@ -7,5 +7,5 @@ uniform float EffectWeight;
 
 void main() {
     vec4 c = texture(SourceColor, vTexCoord);
-    fragColor = vec4(mix(c.rgb, vec3(1.0) - c.rgb, EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, vec3(1.0) - c.rgb, EffectWeight), c.a);
 }

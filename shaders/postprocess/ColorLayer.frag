@@ -15,5 +15,5 @@ uniform float EffectWeight;
 void main() {
     vec4 c = texture(SourceColor, vTexCoord);
     vec4 l = ppfx_bilinearClamp(LayerMap, vTexCoord);
-    fragColor = vec4(mix(c.rgb, l.rgb * Blend.rgb, Blend.a * l.a * EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, l.rgb * Blend.rgb, Blend.a * l.a * EffectWeight), c.a);
 }

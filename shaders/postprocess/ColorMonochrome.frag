@@ -8,5 +8,5 @@ uniform float EffectWeight;
 void main() {
     vec4 c = texture(SourceColor, vTexCoord);
     float y = dot(c.rgb, LuminanceConvert);
-    fragColor = vec4(mix(c.rgb, vec3(y), EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, vec3(y), EffectWeight), c.a);
 }

@@ -35,5 +35,5 @@ void main() {
 
     film *= ppfx_bilinearClamp(BlipsSampler, blipCoord).rgb;
     film *= ppfx_bilinearRepeat(ScratchSampler, scratchCoord).rgb;
-    fragColor = vec4(mix(original.rgb, film, EffectWeight), original.a);
+    fragColor = vec4(ppfx_blend(original.rgb, film, EffectWeight), original.a);
 }

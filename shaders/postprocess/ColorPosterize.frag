@@ -21,5 +21,5 @@ void main() {
     vec3 levels = floor(scaled) / n;
     vec3 result = sign(c.rgb) * pow(levels, vec3(1.0 / g));
     result = mix(result, c.rgb, greaterThanEqual(scaled, vec3(8388608.0))); // a select: no Inf * 0
-    fragColor = vec4(mix(c.rgb, result, EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, result, EffectWeight), c.a);
 }

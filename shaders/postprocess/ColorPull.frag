@@ -25,5 +25,5 @@ void main() {
         k *= k;
         o = ppfx_bilinearClamp(SourceColor, (p + rel * k * WarpScale) / TargetDimension).rgb;
     }
-    fragColor = vec4(mix(c.rgb, o, EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, o, EffectWeight), c.a);
 }

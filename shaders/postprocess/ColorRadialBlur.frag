@@ -21,5 +21,5 @@ void main() {
         float s = BlurStart + BlurWidth * float(i) / 13.0;
         sum += ppfx_bilinearClamp(SourceColor, (WarpPoint + (p - WarpPoint) * s) / TargetDimension).rgb;
     }
-    fragColor = vec4(mix(c.rgb, sum / 14.0, EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, sum / 14.0, EffectWeight), c.a);
 }

@@ -16,5 +16,5 @@ void main() {
     vec3 muted = mix(lit, vec3(grey), Desat);
     vec3 toned = mix(DarkColor, LightColor, grey);
     vec3 result = mix(muted, toned, Toned);
-    fragColor = vec4(mix(c.rgb, result, EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, result, EffectWeight), c.a);
 }

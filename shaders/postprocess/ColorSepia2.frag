@@ -15,5 +15,5 @@ void main() {
     for (int k = 0; k < 3; ++k) {
         toned[k] = dot(TintColor[k].rgb, c.rgb) + TintColor[k].a;
     }
-    fragColor = vec4(mix(c.rgb, toned, EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, toned, EffectWeight), c.a);
 }

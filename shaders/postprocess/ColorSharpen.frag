@@ -13,5 +13,5 @@ void main() {
     for (int i = 0; i < 9; ++i) {
         sum += Weight[i] * texture(SourceColor, vTexCoord + TexelKernel[i]).rgb;
     }
-    fragColor = vec4(mix(c.rgb, sum, EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, sum, EffectWeight), c.a);
 }

@@ -19,5 +19,5 @@ void main() {
     bvec3 empty = lessThan(abs(range), vec3(1e-6));
     vec3 stretched = (clipped - MinColor.rgb) / mix(range, vec3(1.0), vec3(empty));
     vec3 result = mix(stretched, step01, vec3(empty));
-    fragColor = vec4(mix(c.rgb, result, EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, result, EffectWeight), c.a);
 }

@@ -26,5 +26,5 @@ void main() {
     bool high = s.x > 1.0 - EdgeWidth || s.y > 1.0 - EdgeWidth;
     bool low = s.x < EdgeWidth || s.y < EdgeWidth;
     vec3 result = centre + (lowerRight && low ? bevel : vec3(0.0)) - (lowerRight && high ? bevel : vec3(0.0));
-    fragColor = vec4(mix(c.rgb, result, EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, result, EffectWeight), c.a);
 }

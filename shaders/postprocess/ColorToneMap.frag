@@ -36,5 +36,5 @@ void main() {
     float exposure = exp2(min(ExposureLevel, 127.0));
     vec3 h = min(max(hdr - DeFogLevel * FogColor, 0.0) * exposure, kBig);
     h = vec3(gammaPow(h.r), gammaPow(h.g), gammaPow(h.b));
-    fragColor = vec4(mix(c.rgb, h, EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, h, EffectWeight), c.a);
 }

@@ -27,5 +27,5 @@ void main() {
     vec4 source = blur_sample(SourceColor);
     vec4 scene = blur_sample(SceneColor);
 #endif
-    fragColor = mix(scene, source, EffectWeight);
+    fragColor = ppfx_blend(scene, source, EffectWeight);
 }

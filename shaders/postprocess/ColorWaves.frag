@@ -19,5 +19,5 @@ void main() {
     vec2 q = vec2(p.x + cos(p.y * Offset.y + Timer * Speed.y) * Scale.y,
                   p.y + sin(p.x * Offset.x + Timer * Speed.x) * Scale.x);
     vec3 o = ppfx_bilinearClamp(SourceColor, q / TargetDimension).rgb;
-    fragColor = vec4(mix(c.rgb, o, EffectWeight), c.a);
+    fragColor = vec4(ppfx_blend(c.rgb, o, EffectWeight), c.a);
 }
