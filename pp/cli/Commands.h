@@ -8,11 +8,12 @@
 namespace ppfx::cli {
 
 // Exit codes (docs/cli.md): 0 success, 1 errors in the inputs (diagnostics printed), 2 command-line usage,
-// 3 no usable GPU context.
+// 3 no usable GPU context, 4 a batch that wrote some outputs and not others.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitErrors = 1;
 inline constexpr int kExitUsage = 2;
 inline constexpr int kExitNoGpu = 3;
+inline constexpr int kExitPartial = 4; // a batch wrote some outputs, and some inputs failed
 
 struct CommonOptions {
     std::vector<std::string> dataDirs; // --data-dir (repeatable): extra roots with materials/ and shaders/
