@@ -1,5 +1,6 @@
 #include "accuracy/AccuracyInput.h"
 
+#include "image/Dither.h"
 #include "image/ImageFile.h"
 
 #include <algorithm>
@@ -56,15 +57,6 @@ std::vector<std::vector<Tap>> axisWeights(int srcSize, int dstSize, double scale
         }
     }
     return out;
-}
-
-std::uint32_t hash(std::uint32_t x) {
-    x ^= x >> 16;
-    x *= 0x7feb352dU;
-    x ^= x >> 15;
-    x *= 0x846ca68bU;
-    x ^= x >> 16;
-    return x;
 }
 
 } // namespace
@@ -137,9 +129,9 @@ std::optional<AccuracyInput> makeSyntheticInput(const std::string& name, int wid
         for (int y = 0; y < height; ++y) {
             for (int x = 0; x < width; ++x) {
                 for (int c = 0; c < 4; ++c) {
-                    const std::uint32_t h = hash(static_cast<std::uint32_t>(x) * 73856093U ^
-                                                 static_cast<std::uint32_t>(y) * 19349663U ^
-                                                 static_cast<std::uint32_t>(c + 1) * 83492791U);
+                    const std::uint32_t h = image::ditherHash(static_cast<std::uint32_t>(x) * 73856093U ^
+                                                              static_cast<std::uint32_t>(y) * 19349663U ^
+                                                              static_cast<std::uint32_t>(c + 1) * 83492791U);
                     in.image.store(x, y, c, static_cast<float>(h & 0xffU) / 255.0f);
                 }
             }

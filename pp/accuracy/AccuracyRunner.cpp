@@ -2,6 +2,7 @@
 
 #include "accuracy/AccuracySummary.h"
 #include "accuracy/ChainReference.h"
+#include "accuracy/ErrorMetrics.h"
 #include "gpu/ImageTransfer.h"
 #include "runtime/ChainInstance.h"
 #include "runtime/ChainLoader.h"
@@ -14,15 +15,6 @@
 namespace ppfx::accuracy {
 
 namespace {
-
-double median(std::vector<double> v) {
-    if (v.empty()) {
-        return 0.0;
-    }
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 std::string inputTypeName(const image::Image& img) {
     return std::string(image::pixelTypeName(img.type)) +

@@ -1,20 +1,13 @@
 #include "accuracy/AccuracySummary.h"
 
+#include "accuracy/ErrorMetrics.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace ppfx::accuracy {
 
 namespace {
-
-double median(std::vector<double> v) {
-    if (v.empty()) {
-        return 0.0;
-    }
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // NaN-safe "a is worse than b" for error measures (NaN counts as the worst).
 bool worse(double a, double b) {

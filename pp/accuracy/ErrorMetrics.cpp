@@ -97,4 +97,13 @@ double lsbError8(const reference::RefImage& gpu8, const reference::RefImage& ref
     return worst;
 }
 
+double median(std::vector<double> v) {
+    if (v.empty()) {
+        return 0.0;
+    }
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 } // namespace ppfx::accuracy

@@ -6,6 +6,7 @@
 #include "reference/RefImage.h"
 
 #include <cstdint>
+#include <vector>
 
 namespace ppfx::accuracy {
 
@@ -43,5 +44,8 @@ double lsbError8(const reference::RefImage& gpu8, const reference::RefImage& ref
 
 // 10 log10(peak^2 / mse); +inf for mse 0.
 double psnrFromMse(double mse, double peak = 1.0);
+
+// The median of v (the mean of the middle two for an even count); 0 for none.
+double median(std::vector<double> v);
 
 } // namespace ppfx::accuracy

@@ -26,8 +26,8 @@ struct IntermediateCost {
 
 class PrecisionAdvisor {
 public:
-    // The limit of the warning. Rounding the intermediate and the output already costs up to half a step each,
-    // so up to one step is what any 8-bit chain has; above 1.5 a later pass has at least tripled the
+    // The limit of the warning. Rounding the intermediate and the output already costs up to half a step
+    // each, so up to one step is what any 8-bit chain has; above 1.5 a later pass has at least tripled the
     // intermediate's half-step rounding, which shows as bands on a gradient.
     static constexpr double kLimitSteps = 1.5;
     // The ramp: this many pixels per 8-bit step, so rounding makes visible plateaus.
