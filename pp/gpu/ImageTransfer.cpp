@@ -1,6 +1,7 @@
 #include "gpu/ImageTransfer.h"
 
 #include <cstring>
+#include <memory>
 
 namespace ppfx::gpu {
 
@@ -53,14 +54,15 @@ TextureHandle uploadImage(const image::Image& img, GLenum target) {
     TextureHandle tex = createTexture(target);
     glTextureStorage2D(tex.get(), 1, internalFormatFor(img.type), img.width, img.height);
     const std::size_t row = img.rowBytes();
-    std::vector<std::byte> flipped(img.byteSize());
+    // Not a std::vector: its zero-filling of every byte (33 MB for a 4K RGBA image) is overwritten at once.
+    const std::unique_ptr<std::byte[]> flipped(new std::byte[img.byteSize()]);
     for (int y = 0; y < img.height; ++y) {
-        std::memcpy(flipped.data() + static_cast<std::size_t>(img.height - 1 - y) * row,
+        std::memcpy(flipped.get() + static_cast<std::size_t>(img.height - 1 - y) * row,
                     img.pixels.data() + static_cast<std::size_t>(y) * row, row);
     }
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTextureSubImage2D(tex.get(), 0, 0, 0, img.width, img.height, glFormat(img.channels),
-                        glTypeFor(img.type), flipped.data());
+                        glTypeFor(img.type), flipped.get());
     if (img.channels == 1) {
         const GLint swz[4] = {GL_RED, GL_RED, GL_RED, GL_ONE};
         glTextureParameteriv(tex.get(), GL_TEXTURE_SWIZZLE_RGBA, swz);
@@ -78,13 +80,17 @@ TextureHandle uploadImage(const image::Image& img, GLenum target) {
 image::Image readFramebuffer(int width, int height, int channels, image::PixelType type,
                              image::Encoding encoding) {
     image::Image img = image::Image::allocate(width, height, channels, type, encoding);
-    std::vector<std::byte> raw(img.byteSize());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width, height, glFormat(channels), glTypeFor(type), raw.data());
+    glReadPixels(0, 0, width, height, glFormat(channels), glTypeFor(type), img.pixels.data());
+    // Bottom-up to top-down in place, one row at a time: no second image-sized buffer.
     const std::size_t row = img.rowBytes();
-    for (int y = 0; y < height; ++y) {
-        std::memcpy(img.pixels.data() + static_cast<std::size_t>(y) * row,
-                    raw.data() + static_cast<std::size_t>(height - 1 - y) * row, row);
+    std::vector<std::byte> tmp(row);
+    for (int y = 0; y < height / 2; ++y) {
+        std::byte* a = img.pixels.data() + static_cast<std::size_t>(y) * row;
+        std::byte* b = img.pixels.data() + static_cast<std::size_t>(height - 1 - y) * row;
+        std::memcpy(tmp.data(), a, row);
+        std::memcpy(a, b, row);
+        std::memcpy(b, tmp.data(), row);
     }
     return img;
 }
