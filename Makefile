@@ -5,7 +5,7 @@ PRESET_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 JOBS ?= $(shell nproc)
 DEMO_OUT ?= $(BUILD)/demo/sample-seed-example.png
 
-.PHONY: all setup configure build demo test gallery accuracy clean format
+.PHONY: all setup configure build demo test gallery accuracy bench bench-quick clean format
 
 all: build
 
@@ -25,8 +25,10 @@ demo: build
 	$(BUILD)/pp/ppfx apply effects/SeedExample.pp -i tests/data/sample.png -o $(DEMO_OUT) --time 0.5 -q
 	@echo "$(abspath $(DEMO_OUT))"
 
+# The quick benchmark (label "bench") runs alone after the rest, and prints its table (-V).
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600 -LE bench
+	cd $(BUILD) && ctest -L bench -V --timeout 600
 
 # Renders every effect on the shipped photo and HDR image into docs/gallery/ (contact sheets + one image each).
 gallery: build
@@ -36,6 +38,20 @@ gallery: build
 # times (docs/accuracy.md's generated block, docs/accuracy.csv, docs/accuracy.png).
 accuracy: build
 	$(BUILD)/pp/ppfx accuracy --csv docs/accuracy.csv --markdown docs/accuracy.md --plot docs/accuracy.png
+
+# ppfx against vips, ImageMagick, oiiotool, ffmpeg and pfstools on the same inputs, as ratios (docs/performance.md):
+# installs the missing peers from Debian, builds ppfx, about 20 minutes on 2 cores. The report is printed and kept
+# in $(BUILD)/bench/report.md (every measurement in report.json). bench-quick: small images, the installed peers
+# only, under a minute; CTest runs the same (label "bench"). Neither fails on a timing.
+bench: setup configure
+	bash bench/peers.sh
+	cmake --build $(BUILD) -j $(JOBS) --target ppfx
+	python3 bench/bench.py --ppfx $(BUILD)/pp/ppfx --work $(BUILD)/bench \
+	  --markdown $(BUILD)/bench/report.md --json $(BUILD)/bench/report.json
+
+bench-quick: setup configure
+	cmake --build $(BUILD) -j $(JOBS) --target ppfx
+	python3 bench/bench.py --quick --ppfx $(BUILD)/pp/ppfx --work $(BUILD)/bench-quick
 
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.h')

@@ -41,3 +41,16 @@ ppfx_label_tests(ppfx_gl_tests "/StiffSuite" "gl;stiff")
 
 # End-to-end tests of the ppfx command: each script in cli/ is one CTest test.
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/CliTests.cmake OPTIONAL)
+
+# The quick benchmark (bench/bench.py --quick, docs/performance.md): ppfx's times beside those of the peers that
+# are installed, printed as a table; label "bench". It fails only when a ppfx command fails, never on a timing.
+# RUN_SERIAL: alone, so that the printed numbers are not those of a machine busy with the other tests.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME bench_quick
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/bench.py --quick --ppfx $<TARGET_FILE:ppfx>
+      --work ${CMAKE_BINARY_DIR}/bench-quick)
+  set_tests_properties(bench_quick PROPERTIES LABELS "bench" TIMEOUT 300 RUN_SERIAL TRUE)
+else()
+  message(STATUS "python3 not found: the quick benchmark test (label bench) is not added")
+endif()
