@@ -1071,14 +1071,14 @@ class Bench:
             self.add()
 
     # ---- compute only
-    def ppfx_frame(self, chain, fmt, inp, w, h, frames=5, warm=2):
+    def ppfx_frame(self, chain, fmt, inp, w, h, frames=5, warm=2, extra=()):
         """ppfx accuracy's frame time: the chain rendered from a resident input texture, glFinish to glFinish,
         median of `frames` frames after `warm` untimed ones (ms); and the timer query's ms."""
         chain = Path(chain)
         csv_path = self.work / f"acc-{chain.stem}-{w}x{h}.csv"
         cmd = [str(self.ppfx), "accuracy", "--effects", str(chain.parent), "--effect", chain.stem, "--formats", fmt,
                "--inputs", str(inp), "--size", f"{w}x{h}", "--reps", str(frames), "--warmup", str(warm),
-               "--csv", str(csv_path), "-q"]
+               "--csv", str(csv_path), "-q", *extra]
         t, rc, err = self.r.run(cmd)
         if rc != 0:
             self.r.failed(f"compute {chain.stem}", "ppfx", cmd, rc, err)
@@ -1355,7 +1355,9 @@ class Bench:
         for n in counts:
             chain = CHAINS / f"SepiaX{n:02d}.pp"
             cases = [{"tool": "ppfx", "cmd": self.cmds.ppfx(chain, inp, odir / f"x{n}-ppfx.jpg"),
-                      "out": odir / f"x{n}-ppfx.jpg"}]
+                      "out": odir / f"x{n}-ppfx.jpg"},
+                     {"tool": "ppfx-nofuse", "cmd": self.cmds.ppfx(chain, inp, odir / f"x{n}-nofuse.jpg") + ["--no-fuse"],
+                      "out": odir / f"x{n}-nofuse.jpg"}]
             if self.peers.magick:
                 o = odir / f"x{n}-magick.jpg"
                 cases.append({"tool": "magick", "out": o,
@@ -1368,18 +1370,21 @@ class Bench:
             r = self.r.measure(f"chain x{n}", cases, self.reps, warmup="ppfx")
             frame = self.ppfx_frame(chain, "R8G8B8", cinp, cw, ch, frames=3 if self.quick else 5,
                                     warm=1 if self.quick else 2) if cinp else None
-            res[n] = {"e2e": r, "ppfx_frame": frame}
+            nofuse = self.ppfx_frame(chain, "R8G8B8", cinp, cw, ch, frames=3 if self.quick else 5,
+                                     warm=1 if self.quick else 2, extra=["--no-fuse"]) if cinp else None
+            res[n] = {"e2e": r, "ppfx_frame": frame, "ppfx_frame_nofuse": nofuse}
         base = res[counts[0]]
         for n in counts:
             r = res[n]["e2e"]
             row = [str(n)]
-            for t in ("ppfx", "magick", "ffmpeg"):
+            for t in ("ppfx", "ppfx-nofuse", "magick", "ffmpeg"):
                 if "median" in r.get(t, {}) and "median" in base["e2e"].get(t, {}):
                     row.append(f"{cell(r[t])}, x{r[t]['median'] / base['e2e'][t]['median']:.2f}")
                 else:
                     row.append("-")
-            f, f1 = res[n]["ppfx_frame"], base["ppfx_frame"]
-            row.append(f"{fmt_ms(f['wall_ms'])}, x{f['wall_ms'] / f1['wall_ms']:.2f}" if f and f1 else "-")
+            for key in ("ppfx_frame", "ppfx_frame_nofuse"):
+                f, f1 = res[n][key], base[key]
+                row.append(f"{fmt_ms(f['wall_ms'])}, x{f['wall_ms'] / f1['wall_ms']:.2f}" if f and f1 else "-")
             rows.append(row)
         last = counts[-1]
         if res[last]["ppfx_frame"] and base["ppfx_frame"]:
@@ -1392,10 +1397,12 @@ class Bench:
         self.add(f"## Cost against chain length: N sepia passes (bench/chains/SepiaXNN.pp)")
         self.add()
         self.add(f"End to end on the {w}x{h} JPEG (seconds, and the factor over one pass); ImageMagick runs "
-                 f"`-sepia-tone` N times in one process, ffmpeg N colorchannelmixer filters in one graph. The frame "
-                 f"column is ppfx's frame time at {cw}x{ch} (ms).")
+                 f"`-sepia-tone` N times in one process, ffmpeg N colorchannelmixer filters in one graph; "
+                 f"`ppfx --no-fuse` runs every pass in its own program, as before fusion. The frame columns are "
+                 f"ppfx's frame time at {cw}x{ch} (ms), fused and not.")
         self.add()
-        self.add(table(["passes", "ppfx", "magick", "ffmpeg", "ppfx frame ms"], rows))
+        self.add(table(["passes", "ppfx", "ppfx --no-fuse", "magick", "ffmpeg", "ppfx frame ms",
+                        "ppfx --no-fuse frame ms"], rows))
         self.add()
 
     # ---- where ppfx's time goes

@@ -49,6 +49,7 @@ bool ChainSession::load(Diagnostics& diags) {
     std::unique_ptr<runtime::ChainInstance> inst =
         runtime::ChainInstance::create(std::move(*chain), registries_, paths_, seed_, diags);
     plan::PlanOptions po; // the viewer shows the working image; files are written by the screenshot path
+    po.fuse = false;      // every pass on its own: the per-pass switches and times need it
     if (!inst || !inst->prepare(width_, height_, encoding_, po, diags)) {
         return false;
     }

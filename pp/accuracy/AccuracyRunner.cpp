@@ -100,6 +100,7 @@ bool AccuracyRunner::runEffect(const std::string& effect, const std::string& cha
         plan::PlanOptions po;
         po.outputType = image::PixelType::U8; // the 8-bit sRGB file a PNG gets
         po.outputSpace = plan::Space::Srgb;
+        po.fuse = settings_.fuse;
         if (!inst->prepare(img.width, img.height, img.encoding, po, diags)) {
             return false;
         }

@@ -24,6 +24,7 @@ struct RunSettings {
     int reps = 5;   // timed frames per run
     int warmup = 2; // untimed frames before them (the first also gives the pixels that are compared)
     runtime::FrameTime time;
+    bool fuse = true; // consecutive per-pixel passes in one program (plan::PlanOptions::fuse)
 };
 
 struct RunRecord {

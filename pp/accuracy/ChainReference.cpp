@@ -147,38 +147,50 @@ std::optional<ChainReferenceResult> ChainReference::run(const runtime::LoadedCha
             out = imageOf(st.source);
             convertSpace(out, st.fromSpace, st.space);
         } else {
-            const runtime::LoadedPass& pass = chain.passes[static_cast<std::size_t>(st.pass)];
-            const reference::ReferenceFunction* fn = references_.find(pass.name());
-            if (fn == nullptr) {
-                diags.error("PPR020", pass.def.location,
-                            "pass " + std::to_string(st.pass) + " (" + pass.name() +
-                                ") has no float64 reference: the accuracy report cannot measure it");
-                return std::nullopt;
-            }
-            reference::ReferenceInputs in;
-            in.source = &imageOf(st.source);
-            in.scene = &imageOf(st.scene);
-            in.params = &pass.params;
-            in.width = st.width;
-            in.height = st.height;
-            for (const auto& [name, value] : pass.params.all()) {
-                if (value.type != format::ParamType::Texture || name == "SourceColor" ||
-                    name == "SceneColor") {
-                    continue;
+            // Every pass the step runs, a fused step's in order: each later one reads the value before it as
+            // the target it would have had stores it (its range; the float64 reference does not round).
+            reference::RefImage stageInput;
+            for (std::size_t k = 0; k <= st.fused.size(); ++k) {
+                const int passIndex = k == 0 ? st.pass : st.fused[k - 1].pass;
+                if (k > 0) {
+                    plan::Step stored;
+                    stored.format = st.fused[k - 1].format;
+                    applyTargetRange(out, stored);
+                    stageInput = std::move(out);
                 }
-                const reference::RefImage* t = texture(value.texture, value.origin, diags);
-                if (t == nullptr) {
+                const runtime::LoadedPass& pass = chain.passes[static_cast<std::size_t>(passIndex)];
+                const reference::ReferenceFunction* fn = references_.find(pass.name());
+                if (fn == nullptr) {
+                    diags.error("PPR020", pass.def.location,
+                                "pass " + std::to_string(passIndex) + " (" + pass.name() +
+                                    ") has no float64 reference: the accuracy report cannot measure it");
                     return std::nullopt;
                 }
-                in.textures[name] = *t;
-            }
-            out = (*fn)(in);
-            if (out.width != st.width || out.height != st.height) {
-                diags.error("PPR020", pass.def.location,
-                            "internal: the reference of " + pass.name() + " returned " +
-                                std::to_string(out.width) + "x" + std::to_string(out.height) + " for a " +
-                                std::to_string(st.width) + "x" + std::to_string(st.height) + " target");
-                return std::nullopt;
+                reference::ReferenceInputs in;
+                in.source = k == 0 ? &imageOf(st.source) : &stageInput;
+                in.scene = &imageOf(st.scene);
+                in.params = &pass.params;
+                in.width = st.width;
+                in.height = st.height;
+                for (const auto& [name, value] : pass.params.all()) {
+                    if (value.type != format::ParamType::Texture || name == "SourceColor" ||
+                        name == "SceneColor") {
+                        continue;
+                    }
+                    const reference::RefImage* t = texture(value.texture, value.origin, diags);
+                    if (t == nullptr) {
+                        return std::nullopt;
+                    }
+                    in.textures[name] = *t;
+                }
+                out = (*fn)(in);
+                if (out.width != st.width || out.height != st.height) {
+                    diags.error("PPR020", pass.def.location,
+                                "internal: the reference of " + pass.name() + " returned " +
+                                    std::to_string(out.width) + "x" + std::to_string(out.height) + " for a " +
+                                    std::to_string(st.width) + "x" + std::to_string(st.height) + " target");
+                    return std::nullopt;
+                }
             }
         }
         applyTargetRange(out, st);

@@ -33,6 +33,7 @@ struct AccuracyOptions {
     std::string size = "512x384";
     int reps = 5;
     int warmup = 2;
+    bool noFuse = false;
     double time = 0.5;
     std::string csv;
     std::string markdown;
@@ -248,6 +249,7 @@ int runAccuracy(const AccuracyOptions& o, const CommonOptions& common) {
     accuracy::RunSettings settings;
     settings.reps = o.reps;
     settings.warmup = o.warmup;
+    settings.fuse = !o.noFuse;
     settings.time.time = o.time;
     settings.time.dt = 1.0 / 25.0;
     settings.time.frame = static_cast<long long>(std::floor(o.time * 25.0));
@@ -379,6 +381,8 @@ Command addAccuracyCommand(CLI::App& root, CommonOptions& common) {
            "--max-error", o->maxErrors,
            "maximum relative errors for the cheapest-format table; repeatable (default 4e-3 1e-3 1e-5)")
         ->check(CLI::PositiveNumber);
+    cmd->add_flag("--no-fuse", o->noFuse,
+                  "run every pass in its own program (no fusion of per-pixel passes)");
     cmd->add_flag("-q,--quiet", o->quiet, "print nothing on success");
     addCommonOptions(*cmd, common);
     return {cmd, [o, &common] { return runAccuracy(*o, common); }};

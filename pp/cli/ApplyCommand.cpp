@@ -43,6 +43,7 @@ struct ApplyOptions {
     bool quiet = false;
     std::string nonFinite = "keep"; // keep, zero, error
     std::string dither = "on";      // on, off
+    bool noFuse = false;            // every pass in its own program
 };
 
 std::optional<image::PixelType> depthFromName(const std::string& d) {
@@ -279,6 +280,7 @@ int runApply(const ApplyOptions& o, const CommonOptions& common) {
         plan::PlanOptions po;
         po.outputType = outType;
         po.dither = o.dither == "on";
+        po.fuse = !o.noFuse;
         const image::Encoding fileEnc = image::fileEncoding(outType);
         po.outputSpace = o.outputSpace == "auto"
                              ? (fileEnc == image::Encoding::Srgb ? plan::Space::Srgb : plan::Space::Linear)
@@ -374,6 +376,8 @@ Command addApplyCommand(CLI::App& root, CommonOptions& common) {
     cmd->add_option("--non-finite", o->nonFinite,
                     "NaN/Inf input pixels (always counted and reported): keep (default), zero, error")
         ->check(CLI::IsMember({"keep", "zero", "error"}));
+    cmd->add_flag("--no-fuse", o->noFuse,
+                  "run every pass in its own program (default: consecutive per-pixel passes share one)");
     cmd->add_option("--dither", o->dither,
                     "dither results quantized to 8 bits (output files, 8-bit targets): on (default), off")
         ->check(CLI::IsMember({"on", "off"}));

@@ -28,6 +28,7 @@ struct ExplainOptions {
     std::string inputSpace = "srgb";
     std::string input;        // an image to run on instead of a black one
     bool checkFinite = false; // find the first step that writes NaN or Inf
+    bool noFuse = false;      // every pass in its own program
 };
 
 // The first non-finite value a step wrote, for --check-finite.
@@ -64,6 +65,17 @@ const char* targetName(const plan::Step& s) {
         break;
     }
     return format::textureFormatName(s.format);
+}
+
+// The target memory of the plan if every step had its own target (what liveness-based reuse saves).
+double unpooledMiB(const plan::ChainPlan& p) {
+    double bytes = 0.0;
+    for (const plan::Step& st : p.steps) {
+        plan::ChainPlan one;
+        one.slots.push_back(plan::Slot{st.width, st.height, st.format, st.targetType, false});
+        bytes += static_cast<double>(one.targetBytes());
+    }
+    return bytes / 1048576.0;
 }
 
 // What the runtime does to the values the step writes (shaders/common/output.glsl).
@@ -124,6 +136,8 @@ int runExplain(const ExplainOptions& o, const CommonOptions& common) {
     plan::PlanOptions po;
     po.outputSpace = enc == image::Encoding::Srgb ? plan::Space::Srgb : plan::Space::Linear;
     po.outputType = enc == image::Encoding::Srgb ? image::PixelType::U8 : image::PixelType::F16;
+    // --check-finite names the pass that first writes a non-finite value: every pass needs its own target.
+    po.fuse = !o.noFuse && !o.checkFinite;
 
     std::unique_ptr<gpu::EglContext> context;
     std::unique_ptr<runtime::ChainInstance> inst;
@@ -214,51 +228,79 @@ int runExplain(const ExplainOptions& o, const CommonOptions& common) {
             js["from"] = stepRef(s.source);
             js["conversion"] = std::string(plan::spaceName(s.fromSpace)) + " -> " + plan::spaceName(s.space);
         } else {
-            const runtime::LoadedPass& p = lc.passes[static_cast<std::size_t>(s.pass)];
-            js["pass"] = s.pass;
-            js["name"] = p.name();
-            js["chain"] = p.chainPath;
-            js["material"] = p.def.materialPath;
-            js["class"] = p.def.className;
-            js["fragment_shader"] = p.material->shader.fragment;
-            js["vertex_shader"] = p.material->shader.vertex.empty() ? "built-in" : p.material->shader.vertex;
-            nlohmann::json defs = nlohmann::json::object();
-            for (const auto& [k, v] : p.material->shader.defines) {
-                defs[k] = v;
-            }
-            js["defines"] = defs;
-            js["scale"] = {s.scaleX, s.scaleY};
-            nlohmann::json inputs = nlohmann::json::object();
-            nlohmann::json params = nlohmann::json::object();
-            if (gpuUsed) {
-                const runtime::PassReport& r = reports[static_cast<std::size_t>(s.pass)];
-                for (const auto& [k, v] : r.textures) {
-                    inputs[k] = v;
+            // One entry per pass the step runs: the first in the step itself, the ones fused after it under
+            // "fused" (the same program, their values never stored in a target).
+            auto passJson = [&](int passIndex, int from) {
+                nlohmann::json pj;
+                const runtime::LoadedPass& p = lc.passes[static_cast<std::size_t>(passIndex)];
+                pj["pass"] = passIndex;
+                pj["name"] = p.name();
+                pj["chain"] = p.chainPath;
+                pj["material"] = p.def.materialPath;
+                pj["class"] = p.def.className;
+                pj["fragment_shader"] = p.material->shader.fragment;
+                pj["vertex_shader"] =
+                    p.material->shader.vertex.empty() ? "built-in" : p.material->shader.vertex;
+                nlohmann::json defs = nlohmann::json::object();
+                for (const auto& [k, v] : p.material->shader.defines) {
+                    defs[k] = v;
                 }
-                for (const auto& [k, v] : r.uniforms) {
-                    params[k] = v;
-                }
-                // Declared values the shader has no uniform for (PixelKernel feeds TexelKernel, for one).
-                nlohmann::json unused = nlohmann::json::object();
-                for (const auto& [k, v] : p.params.all()) {
-                    if (v.type != format::ParamType::Texture && !params.contains(k)) {
-                        unused[k] = v.values;
+                pj["defines"] = defs;
+                const bool first = passIndex == s.pass;
+                pj["scale"] = first ? std::vector<double>{s.scaleX, s.scaleY} : std::vector<double>{1.0, 1.0};
+                nlohmann::json inputs = nlohmann::json::object();
+                nlohmann::json params = nlohmann::json::object();
+                if (gpuUsed) {
+                    const runtime::PassReport& r = reports[static_cast<std::size_t>(passIndex)];
+                    for (const auto& [k, v] : r.textures) {
+                        inputs[k] = v;
+                    }
+                    for (const auto& [k, v] : r.uniforms) {
+                        params[k] = v;
+                    }
+                    // Declared values the shader has no uniform for (PixelKernel feeds TexelKernel, for one).
+                    nlohmann::json unused = nlohmann::json::object();
+                    for (const auto& [k, v] : p.params.all()) {
+                        if (v.type != format::ParamType::Texture && !params.contains(k)) {
+                            unused[k] = v.values;
+                        }
+                    }
+                    pj["unused_parameters"] = unused;
+                    if (!r.leftOut.empty()) {
+                        pj["left_out"] = r.leftOut;
+                    }
+                    pj["sampler"] = {{"SourceColor", r.sourceRect ? "sampler2DRect" : "sampler2D"},
+                                     {"SceneColor", r.sceneRect ? "sampler2DRect" : "sampler2D"}};
+                } else {
+                    inputs["SourceColor"] =
+                        first ? stepRef(s.source) : "pass " + std::to_string(from) + " in the same program";
+                    inputs["SceneColor"] = stepRef(s.scene);
+                    for (const auto& [k, v] : p.params.all()) {
+                        if (v.type != format::ParamType::Texture) {
+                            params[k] = v.values;
+                        }
                     }
                 }
-                js["unused_parameters"] = unused;
-                js["sampler"] = {{"SourceColor", r.sourceRect ? "sampler2DRect" : "sampler2D"},
-                                 {"SceneColor", r.sceneRect ? "sampler2DRect" : "sampler2D"}};
-            } else {
-                inputs["SourceColor"] = stepRef(s.source);
-                inputs["SceneColor"] = stepRef(s.scene);
-                for (const auto& [k, v] : p.params.all()) {
-                    if (v.type != format::ParamType::Texture) {
-                        params[k] = v.values;
-                    }
-                }
+                pj["inputs"] = inputs;
+                pj["parameters"] = params;
+                return pj;
+            };
+            js.update(passJson(s.pass, -1));
+            nlohmann::json fusedJson = nlohmann::json::array();
+            int from = s.pass;
+            for (const plan::FusedStage& f : s.fused) {
+                nlohmann::json fj = passJson(f.pass, from);
+                plan::Step stored;
+                stored.format = f.format;
+                stored.outputLimit = f.outputLimit;
+                stored.ditherAmplitude = f.ditherAmplitude;
+                fj["reads"] = "the value of pass " + std::to_string(from) + " as a " +
+                              format::textureFormatName(f.format) + " target would store it (" +
+                              outputRuleText(stored, true) + ")";
+                fusedJson.push_back(fj);
+                from = f.pass;
             }
-            js["inputs"] = inputs;
-            js["parameters"] = params;
+            js["fused"] = fusedJson;
         }
         steps.push_back(js);
     }
@@ -275,7 +317,27 @@ int runExplain(const ExplainOptions& o, const CommonOptions& common) {
                            {"attributes", attrs}});
     }
     j["classes"] = classes;
-    j["targets"] = {{"count", thePlan.slots.size()}, {"bytes", thePlan.targetBytes()}};
+    j["targets"] = {{"count", thePlan.slots.size()},
+                    {"bytes", thePlan.targetBytes()},
+                    {"bytes_one_per_step", static_cast<std::size_t>(unpooledMiB(thePlan) * 1048576.0 + 0.5)}};
+    j["unfused_steps"] = thePlan.unfusedSteps;
+    nlohmann::json skippedJson = nlohmann::json::array();
+    for (const plan::SkippedPass& sp : thePlan.skipped) {
+        skippedJson.push_back({{"pass", sp.pass}, {"reason", sp.reason}});
+    }
+    j["skipped"] = skippedJson;
+    // Why a per-pixel neighbour did not join the program before it (the passes that could have).
+    std::vector<std::string> fusionNotes;
+    if (inst) {
+        const std::vector<std::string>& notes = inst->fusionNotes();
+        for (std::size_t i = 1; i < notes.size() && i < lc.passes.size(); ++i) {
+            if (!notes[i].empty() && po.fuse) {
+                fusionNotes.push_back("pass " + std::to_string(i) + " " + lc.passes[i].name() + ": " +
+                                      notes[i]);
+            }
+        }
+    }
+    j["not_fused"] = fusionNotes;
     // --check-finite: which step first wrote NaN or Inf, where, and what (the step's own output, read before
     // a later step could reuse its target).
     std::string finiteLine;
@@ -338,28 +400,43 @@ int runExplain(const ExplainOptions& o, const CommonOptions& common) {
                       << js["conversion"].get<std::string>() << "\n";
             continue;
         }
-        std::cout << "  material: " << js["material"].get<std::string>() << "\n";
-        std::cout << "  fragment shader: " << js["fragment_shader"].get<std::string>() << "\n";
-        std::cout << "  vertex shader: " << js["vertex_shader"].get<std::string>() << "\n";
-        if (!js["defines"].empty()) {
-            std::cout << "  defines:";
-            for (const auto& [k, v] : js["defines"].items()) {
-                std::cout << " " << k << "=" << v.get<std::string>();
+        auto printPass = [](const nlohmann::json& pj, const std::string& in) {
+            if (pj.contains("left_out")) {
+                std::cout << in << "left out this frame: " << pj["left_out"].get<std::string>() << "\n";
             }
-            std::cout << "\n";
-        }
-        for (const auto& [k, v] : js["inputs"].items()) {
-            std::cout << "  input " << k << " <- " << v.get<std::string>() << "\n";
-        }
-        for (const auto& [k, v] : js["parameters"].items()) {
-            std::cout << "  " << k << " = " << numbers(v.get<std::vector<double>>()) << "\n";
-        }
-        if (js.contains("unused_parameters")) {
-            for (const auto& [k, v] : js["unused_parameters"].items()) {
-                std::cout << "  " << k << " = " << numbers(v.get<std::vector<double>>())
-                          << "  (no uniform in the shader)\n";
+            std::cout << in << "material: " << pj["material"].get<std::string>() << "\n";
+            std::cout << in << "fragment shader: " << pj["fragment_shader"].get<std::string>() << "\n";
+            std::cout << in << "vertex shader: " << pj["vertex_shader"].get<std::string>() << "\n";
+            if (!pj["defines"].empty()) {
+                std::cout << in << "defines:";
+                for (const auto& [k, v] : pj["defines"].items()) {
+                    std::cout << " " << k << "=" << v.get<std::string>();
+                }
+                std::cout << "\n";
             }
+            for (const auto& [k, v] : pj["inputs"].items()) {
+                std::cout << in << "input " << k << " <- " << v.get<std::string>() << "\n";
+            }
+            for (const auto& [k, v] : pj["parameters"].items()) {
+                std::cout << in << k << " = " << numbers(v.get<std::vector<double>>()) << "\n";
+            }
+            if (pj.contains("unused_parameters")) {
+                for (const auto& [k, v] : pj["unused_parameters"].items()) {
+                    std::cout << in << k << " = " << numbers(v.get<std::vector<double>>())
+                              << "  (no uniform in the shader)\n";
+                }
+            }
+        };
+        printPass(js, "  ");
+        for (const nlohmann::json& fj : js["fused"]) {
+            std::cout << "  + fused pass " << fj["pass"].get<int>() << " " << fj["name"].get<std::string>()
+                      << ", in the same program: reads " << fj["reads"].get<std::string>() << "\n";
+            printPass(fj, "      ");
         }
+    }
+    for (const plan::SkippedPass& sp : thePlan.skipped) {
+        std::cout << "\npass " << sp.pass << " " << lc.passes[static_cast<std::size_t>(sp.pass)].name()
+                  << ": left out, " << sp.reason << "\n";
     }
     for (const nlohmann::json& c : classes) {
         const int first = c["first_pass"].get<int>();
@@ -372,7 +449,20 @@ int runExplain(const ExplainOptions& o, const CommonOptions& common) {
     }
     std::cout << "\n"
               << thePlan.slots.size() << " render target(s), "
-              << static_cast<double>(thePlan.targetBytes()) / (1024.0 * 1024.0) << " MiB\n";
+              << static_cast<double>(thePlan.targetBytes()) / (1024.0 * 1024.0) << " MiB, for "
+              << thePlan.steps.size() << " step(s)";
+    if (thePlan.unfusedSteps != static_cast<int>(thePlan.steps.size())) {
+        std::cout << " (" << thePlan.unfusedSteps << " without fusion)";
+    }
+    std::cout << "; targets are reused once their last reader ran (" << unpooledMiB(thePlan)
+              << " MiB with one per step)\n";
+    if (!fusionNotes.empty()) {
+        std::cout << "not fused:";
+        for (const std::string& n : fusionNotes) {
+            std::cout << "\n  " << n;
+        }
+        std::cout << "\n";
+    }
     printDiagnostics(diags);
     return kExitOk;
 }
@@ -397,6 +487,8 @@ Command addExplainCommand(CLI::App& root, CommonOptions& common) {
     cmd->add_flag("--check-finite", o->checkFinite,
                   "name the first step that writes NaN or Inf, the pixel and the value");
     cmd->add_flag("--json", o->json, "print JSON");
+    cmd->add_flag("--no-fuse", o->noFuse,
+                  "run every pass in its own program (no fusion of per-pixel passes)");
     cmd->add_flag("--no-gpu", o->noGpu,
                   "plan only, without a GL context (TexelKernel and samplers unresolved)");
     addCommonOptions(*cmd, common);

@@ -35,6 +35,7 @@ struct RenderOptions {
     bool json = false;
     bool quiet = false;
     std::string dither = "on"; // on, off
+    bool noFuse = false;       // every pass in its own program
 };
 
 struct Aov {
@@ -229,6 +230,7 @@ int runRender(const RenderOptions& o, const CommonOptions& common) {
         plan::PlanOptions po;
         po.outputType = outType;
         po.dither = o.dither == "on";
+        po.fuse = !o.noFuse;
         po.outputSpace = fileEnc == image::Encoding::Srgb ? plan::Space::Srgb : plan::Space::Linear;
         if (!inst || !inst->prepare(width, height, imageEncoding, po, diags)) {
             return fail(kExitErrors);
@@ -329,6 +331,8 @@ Command addRenderCommand(CLI::App& root, CommonOptions& common) {
                   "print the plan after rendering: passes, variants, targets, GPU times");
     cmd->add_flag("--plan-only", o->planOnly, "print the plan without rendering (no GPU needed)");
     cmd->add_flag("--json", o->json, "print the plan as JSON");
+    cmd->add_flag("--no-fuse", o->noFuse,
+                  "run every pass in its own program (default: consecutive per-pixel passes share one)");
     cmd->add_option("--dither", o->dither,
                     "dither results quantized to 8 bits (output files, 8-bit targets): on (default), off")
         ->check(CLI::IsMember({"on", "off"}));

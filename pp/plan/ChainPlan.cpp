@@ -104,6 +104,133 @@ std::size_t ChainPlan::targetBytes() const {
     return total;
 }
 
+namespace {
+
+const PassSampling& samplingOf(const PlanOptions& options, int pass) {
+    static const PassSampling unknown;
+    return pass >= 0 && static_cast<std::size_t>(pass) < options.sampling.size()
+               ? options.sampling[static_cast<std::size_t>(pass)]
+               : unknown;
+}
+
+// Keeps the steps for which keep is true, renumbering the references between them (a reference to a removed
+// step becomes `merged[old]`, the step that took its place, or -1).
+void compactSteps(ChainPlan& plan, const std::vector<bool>& keep, const std::vector<int>& mergedInto) {
+    std::vector<int> index(plan.steps.size(), -1);
+    std::vector<Step> out;
+    for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+        if (keep[i]) {
+            index[i] = static_cast<int>(out.size());
+            out.push_back(plan.steps[i]);
+        }
+    }
+    auto map = [&](int r) {
+        if (r < 0) {
+            return r;
+        }
+        const int target = keep[static_cast<std::size_t>(r)] ? r : mergedInto[static_cast<std::size_t>(r)];
+        return target < 0 ? -1 : index[static_cast<std::size_t>(target)];
+    };
+    for (Step& st : out) {
+        st.source = map(st.source);
+        st.scene = map(st.scene);
+    }
+    plan.outputStep = map(plan.outputStep);
+    plan.steps = std::move(out);
+}
+
+// Leaves out every step whose output nothing reads: the passes before one that does not sample SourceColor
+// (a pass reading only SceneColor starts the chain afresh), and an Ingest step no pass needs.
+void removeUnreadSteps(ChainPlan& plan, const runtime::LoadedChain& chain, const PlanOptions& options) {
+    std::vector<Step>& steps = plan.steps;
+    std::vector<bool> needed(steps.size(), false);
+    if (plan.outputStep >= 0) {
+        needed[static_cast<std::size_t>(plan.outputStep)] = true;
+    }
+    for (std::size_t i = steps.size(); i-- > 0;) {
+        if (!needed[i]) {
+            continue;
+        }
+        const Step& st = steps[i];
+        const PassSampling& sm = samplingOf(options, st.pass);
+        const bool readsSource = st.kind != StepKind::Pass || sm.usesSource;
+        const bool readsScene = st.kind == StepKind::Pass && sm.usesScene;
+        if (readsSource && st.source >= 0) {
+            needed[static_cast<std::size_t>(st.source)] = true;
+        }
+        if (readsScene && st.scene >= 0) {
+            needed[static_cast<std::size_t>(st.scene)] = true;
+        }
+    }
+    if (std::all_of(needed.begin(), needed.end(), [](bool b) { return b; })) {
+        return;
+    }
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        if (!needed[i] && steps[i].kind == StepKind::Pass) {
+            int reader = -1; // the first needed pass after it, which does not read what came before
+            for (std::size_t j = i + 1; j < steps.size() && reader < 0; ++j) {
+                if (needed[j] && steps[j].kind == StepKind::Pass) {
+                    reader = steps[j].pass;
+                }
+            }
+            const std::string by = reader >= 0 ? "pass " + std::to_string(reader) + " (" +
+                                                     chain.passes[static_cast<std::size_t>(reader)].name() +
+                                                     ") does not sample SourceColor"
+                                               : "nothing reads it";
+            plan.skipped.push_back({steps[i].pass, "its output is not read: " + by});
+        }
+    }
+    compactSteps(plan, needed, std::vector<int>(steps.size(), -1));
+}
+
+// Merges each per-pixel pass into the step before it where that step is the pass it reads, with the same
+// size and format: one program then runs both (shader/PassFusion.h).
+void fuseSteps(ChainPlan& plan, const PlanOptions& options) {
+    std::vector<Step>& steps = plan.steps;
+    std::vector<bool> keep(steps.size(), true);
+    std::vector<int> mergedInto(steps.size(), -1);
+    int head = -1; // the step the current group merges into
+    int units = 0;
+    for (std::size_t j = 0; j < steps.size(); ++j) {
+        Step& st = steps[j];
+        if (st.kind != StepKind::Pass) {
+            head = -1;
+            continue;
+        }
+        const PassSampling& sm = samplingOf(options, st.pass);
+        bool joins = false;
+        if (head >= 0) {
+            const Step& h = steps[static_cast<std::size_t>(head)];
+            const int prev = static_cast<int>(j) - 1;
+            const bool readsHead =
+                st.source == prev && (prev == head || mergedInto[static_cast<std::size_t>(prev)] == head);
+            joins = readsHead && sm.fusable && sm.perPixelSource && !sm.sourceRect && st.scaleX == 1.0 &&
+                    st.scaleY == 1.0 && st.width == h.width && st.height == h.height &&
+                    st.format == h.format && st.targetType == h.targetType &&
+                    units + sm.textureUnits <= options.maxFusedTextureUnits &&
+                    static_cast<int>(h.fused.size()) + 2 <= options.maxFusedPasses;
+        }
+        if (joins) {
+            Step& h = steps[static_cast<std::size_t>(head)];
+            h.fused.push_back(FusedStage{st.pass, h.format, h.outputLimit, h.ditherAmplitude, h.ditherSalt});
+            h.format = st.format;
+            h.space = st.space;
+            h.outputLimit = st.outputLimit;
+            h.ditherAmplitude = st.ditherAmplitude;
+            h.ditherSalt = st.ditherSalt;
+            units += sm.textureUnits;
+            keep[j] = false;
+            mergedInto[j] = head;
+            continue;
+        }
+        head = sm.fusable ? static_cast<int>(j) : -1;
+        units = 1 + sm.textureUnits; // the first pass's SourceColor, and its own textures
+    }
+    compactSteps(plan, keep, mergedInto);
+}
+
+} // namespace
+
 std::optional<ChainPlan> planChain(const runtime::LoadedChain& chain, int width, int height,
                                    image::Encoding inputEncoding, const PlanOptions& options,
                                    Diagnostics& diags) {
@@ -226,6 +353,17 @@ std::optional<ChainPlan> planChain(const runtime::LoadedChain& chain, int width,
     plan.outputStep = current;
     plan.outputWidth = curW;
     plan.outputHeight = curH;
+    removeUnreadSteps(plan, chain, options);
+    plan.unfusedSteps = static_cast<int>(steps.size());
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        Step& st = steps[i];
+        st.outputLimit = targetFiniteLimit(st);
+        st.ditherAmplitude = options.dither && targetIsEightBit(st) ? kDitherAmplitude : 0.0;
+        st.ditherSalt = static_cast<unsigned>(i);
+    }
+    if (options.fuse) {
+        fuseSteps(plan, options);
+    }
 
     // Liveness: an output lives until the last step that reads it; the final output until the readback.
     for (std::size_t i = 0; i < steps.size(); ++i) {
@@ -236,8 +374,8 @@ std::optional<ChainPlan> planChain(const runtime::LoadedChain& chain, int width,
             }
         }
     }
-    if (current >= 0) {
-        steps[static_cast<std::size_t>(current)].lastUse = static_cast<int>(steps.size());
+    if (plan.outputStep >= 0) {
+        steps[static_cast<std::size_t>(plan.outputStep)].lastUse = static_cast<int>(steps.size());
     }
     // A pass output is sampled by exactly one step, the next one; its texture target follows that reader.
     for (std::size_t i = 0; i + 1 < steps.size(); ++i) {
@@ -247,10 +385,7 @@ std::optional<ChainPlan> planChain(const runtime::LoadedChain& chain, int width,
             steps[i].rectOutput = options.sampling[static_cast<std::size_t>(next.pass)].sourceRect;
         }
     }
-    for (Step& st : steps) {
-        st.outputLimit = targetFiniteLimit(st);
-        st.ditherAmplitude = options.dither && targetIsEightBit(st) ? kDitherAmplitude : 0.0;
-    }
+    plan.slotsWithoutReuse = static_cast<int>(steps.size());
     // Slots: reuse a free target of the same size and format; a target is free once its owner's last reader
     // ran.
     std::vector<int> owner; // slot -> step whose output it holds

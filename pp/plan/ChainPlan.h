@@ -28,6 +28,16 @@ enum class StepKind {
 };
 const char* stepKindName(StepKind k);
 
+// A pass run inside a fused step's program after the step's first pass (shader/PassFusion.h): its value
+// never reaches a target, and the program stores it as the step it would have been would have stored it.
+struct FusedStage {
+    int pass = -1;
+    format::TextureFormat format = format::TextureFormat::R8G8B8;
+    double outputLimit = 0.0; // the output rule of the value before this stage reads it, as Step's
+    double ditherAmplitude = 0.0;
+    unsigned ditherSalt = 0;
+};
+
 // The render target format of an Egress step, by output pixel type.
 enum class TargetType { Chain, U8, U16, F16, F32 };
 
@@ -52,6 +62,14 @@ struct Step {
     // none).
     double outputLimit = 0.0;
     double ditherAmplitude = 0.0;
+    // The dither pattern's salt: the index this step has in the plan without fusion, so fusing leaves every
+    // pattern, and so every stored value, as it was.
+    unsigned ditherSalt = 0;
+    // Pass steps that run several passes in one program: the rules of the values between them, in order;
+    // fused[k] is the rule of the value pass k of the step writes, and fused[k].pass is the pass k + 1 that
+    // reads it (pass = the first). The step's own fields describe its last pass's output.
+    std::vector<FusedStage> fused;
+    [[nodiscard]] int lastPass() const { return fused.empty() ? pass : fused.back().pass; }
 };
 
 // The dither added before an 8-bit target rounds: at most +-0.48 of a step, so the stored value stays within
@@ -70,6 +88,20 @@ struct Slot {
 struct PassSampling {
     bool sourceRect = false;
     bool sceneRect = false;
+    bool usesSource = true; // false: the pass never reads SourceColor, so what comes before it is not needed
+    bool usesScene = true;
+    // Fusion (shader/PassFusion.h): the pass may be part of a fused program, and may run on the value of the
+    // pass before it (it reads SourceColor only at its own pixel); the texture units it needs there.
+    bool fusable = false;
+    bool perPixelSource = false;
+    int textureUnits = 0;
+    std::string fusionNote; // why not, for explain
+};
+
+// A pass the plan leaves out, and why.
+struct SkippedPass {
+    int pass = -1;
+    std::string reason;
 };
 
 struct PlanOptions {
@@ -79,6 +111,12 @@ struct PlanOptions {
     int maxTargetSize = 16384;          // the GPU's limit (the instance passes the real one)
     std::vector<PassSampling> sampling; // per pass; missing entries mean sampler2D
     bool dither = true;                 // dither every step that writes an 8-bit target
+    // Run consecutive per-pixel passes in one program (off for the viewer, whose per-pass switches and times
+    // need every pass on its own).
+    bool fuse = true;
+    int maxFusedTextureUnits =
+        16; // units a fused program may use (the driver's limit, 2 kept for the engine)
+    int maxFusedPasses = 32;
 };
 
 // What a step's target stores: the limit of its float type (65504, FLT_MAX) or 0 for integer targets, and
@@ -95,6 +133,9 @@ struct ChainPlan {
     int outputStep = -1; // -1: the output is the input itself (no step)
     int outputWidth = 0;
     int outputHeight = 0;
+    std::vector<SkippedPass> skipped; // passes whose output nothing reads
+    int unfusedSteps = 0;             // the step count without fusion (explain's comparison)
+    int slotsWithoutReuse = 0;        // targets the steps would need without liveness (one per step)
     [[nodiscard]] std::size_t targetBytes() const; // GPU memory of all slots
 };
 

@@ -1,8 +1,10 @@
 #include "runtime/ChainInstance.h"
 
+#include "base/SourceText.h"
 #include "format/BuiltinNames.h"
 #include "gpu/ImageTransfer.h"
 #include "image/ImageFile.h"
+#include "shader/PassFusion.h"
 #include "shader/ShaderSource.h"
 
 #include <algorithm>
@@ -110,7 +112,7 @@ void setUniform(GLuint prog, const gpu::UniformInfo& u, const std::vector<double
 
 // The step's output rule (shaders/common/output.glsl). A shader the epilogue could not wrap has none of these
 // uniforms, and keeps its raw output.
-void setOutputRule(const gpu::Program& p, const plan::Step& st, std::size_t stepIndex) {
+void setOutputRule(const gpu::Program& p, const plan::Step& st, unsigned salt) {
     if (const gpu::UniformInfo* u = p.uniform("ppfx_OutputLimit")) {
         glProgramUniform1f(p.get(), u->location, static_cast<float>(st.outputLimit));
     }
@@ -118,7 +120,7 @@ void setOutputRule(const gpu::Program& p, const plan::Step& st, std::size_t step
         glProgramUniform1f(p.get(), u->location, static_cast<float>(st.ditherAmplitude));
     }
     if (const gpu::UniformInfo* u = p.uniform("ppfx_DitherSalt")) {
-        glProgramUniform1ui(p.get(), u->location, static_cast<GLuint>(stepIndex));
+        glProgramUniform1ui(p.get(), u->location, static_cast<GLuint>(salt));
     }
 }
 
@@ -167,7 +169,30 @@ struct PassGpu {
     bool sourceRect = false;
     bool sceneRect = false;
     std::unique_ptr<PassGpuHook> hook; // the pass's class's GPU work, if any
+    shader::FusionTraits fusion;       // what the pass's shader allows (shader/PassFusion.h)
 };
+
+// A fused step's program and the texture units of its stages (0 is the first stage's SourceColor).
+struct FusedGpu {
+    std::shared_ptr<const gpu::Program> program;
+    struct Units {
+        GLuint scene = 0;
+        std::vector<GLuint> textures; // parallel to PassGpu::textures
+    };
+    std::vector<Units> stages;
+};
+
+// A uniform of stage `prefix` in a fused program (its own, renamed), else one its files share; in a
+// pass's own program (empty prefix), the name itself.
+const gpu::UniformInfo* stageUniform(const gpu::Program& p, const std::string& prefix,
+                                     const std::string& name) {
+    if (!prefix.empty()) {
+        if (const gpu::UniformInfo* u = p.uniform(prefix + name)) {
+            return u;
+        }
+    }
+    return p.uniform(name);
+}
 
 struct SlotGpu {
     gpu::TextureHandle texture;
@@ -192,7 +217,22 @@ struct ChainInstance::Impl {
         rectTwins; // scene textures (step index, -1 = input) copied to RECTANGLE
     gpu::TextureHandle inputRectTwin;
     std::map<std::tuple<int, int, bool>, gpu::SamplerHandle> samplers;
+    std::map<std::string, std::shared_ptr<FusedGpu>> fusedPrograms; // by their stages (fusedKey)
+    std::map<std::string, std::string> fusionFailures;              // fusedKey -> why it did not build
+    std::vector<std::shared_ptr<FusedGpu>> fusedOfStep;             // per plan step; null when not fused
+    std::string vertexPath;                                         // the built-in fullscreen.vert
+    std::vector<int> frameSlot; // per step: the target it wrote in the last frame (passes left out move them)
     bool prepared = false;
+
+    // Whether pass `pass` returns its SourceColor unchanged with its current parameters and EffectWeight 0:
+    // the pass on an RGBA32F target, run on hashed values with a different SceneColor, compared within 1e-5.
+    // Cached per pass until a parameter other than EffectWeight changes.
+    bool identityAtZeroWeight(const LoadedChain& chain, std::size_t pass, Diagnostics& diags);
+    std::map<std::size_t, std::pair<std::string, bool>> identityCache;
+    bool isProbe = false; // the probe's own instance, which must run its weight-0 pass
+
+    // The fused program of a step's passes, built on first use; null (and `why`) when it does not build.
+    std::shared_ptr<FusedGpu> fusedProgram(const LoadedChain& chain, const plan::Step& st, std::string& why);
 
     GLuint sampler(const format::TextureSource& s, bool rect) {
         // Rectangle textures accept only clamp addressing.
@@ -214,6 +254,177 @@ struct ChainInstance::Impl {
         return it->second.get();
     }
 };
+
+std::shared_ptr<FusedGpu> ChainInstance::Impl::fusedProgram(const LoadedChain& chain, const plan::Step& st,
+                                                            std::string& why) {
+    std::vector<int> order{st.pass};
+    for (const plan::FusedStage& f : st.fused) {
+        order.push_back(f.pass);
+    }
+    std::vector<shader::FusionStage> stages;
+    std::string key;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        const format::ShaderRef& sr = chain.passes[static_cast<std::size_t>(order[k])].material->shader;
+        shader::FusionStage fs;
+        fs.fragmentPath = sr.fragment;
+        fs.defines = sr.defines;
+        if (k + 1 < order.size()) {
+            switch (st.fused[k].format) {
+            case format::TextureFormat::R32G32B32A32F:
+                fs.store = shader::StageStore::Float32;
+                break;
+            case format::TextureFormat::R16G16B16A16F:
+                fs.store = shader::StageStore::Half;
+                break;
+            case format::TextureFormat::R8G8B8A8:
+                fs.store = shader::StageStore::Unorm8;
+                break;
+            case format::TextureFormat::R8G8B8:
+                fs.store = shader::StageStore::Unorm8Rgb;
+                break;
+            }
+        }
+        key += sr.fragment + '|' + std::to_string(static_cast<int>(fs.store));
+        for (const auto& [n, v] : sr.defines) {
+            key += '|' + n + '=' + v;
+        }
+        key += '\n';
+        stages.push_back(std::move(fs));
+    }
+    if (auto it = fusedPrograms.find(key); it != fusedPrograms.end()) {
+        return it->second;
+    }
+    if (auto it = fusionFailures.find(key); it != fusionFailures.end()) {
+        why = it->second;
+        return nullptr;
+    }
+    // Its messages are not the user's errors: the passes then run one by one, as they compiled before.
+    Diagnostics quiet;
+    std::optional<shader::ShaderSource> f = shader::buildFusedShader(stages, paths, quiet);
+    std::optional<shader::ShaderSource> v =
+        shader::preprocessShader(vertexPath, shader::Stage::Vertex, {}, paths, quiet);
+    std::optional<gpu::Program> prog;
+    if (f && v) {
+        prog = gpu::Program::build(*v, *f, quiet);
+    }
+    if (!prog || quiet.errorCount() > 0) {
+        why = quiet.all().empty() ? "unknown" : quiet.all().front().message;
+        fusionFailures[key] = why;
+        return nullptr;
+    }
+    auto g = std::make_shared<FusedGpu>();
+    g->program = std::make_shared<const gpu::Program>(std::move(*prog));
+    const gpu::Program& p = *g->program;
+    GLuint unit = kSourceUnit + 1;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        const PassGpu& pg = passes[static_cast<std::size_t>(order[k])];
+        const std::string prefix = shader::fusedPrefix(k);
+        FusedGpu::Units u;
+        if (k == 0) {
+            if (const gpu::UniformInfo* s = stageUniform(p, prefix, std::string(builtin::SourceColor))) {
+                glProgramUniform1i(p.get(), s->location, static_cast<GLint>(kSourceUnit));
+            }
+        }
+        if (pg.usesScene) {
+            u.scene = unit++;
+            if (const gpu::UniformInfo* s = stageUniform(p, prefix, std::string(builtin::SceneColor))) {
+                glProgramUniform1i(p.get(), s->location, static_cast<GLint>(u.scene));
+            }
+        }
+        for (const BoundTexture& bt : pg.textures) {
+            u.textures.push_back(unit++);
+            if (const gpu::UniformInfo* s = stageUniform(p, prefix, bt.name)) {
+                glProgramUniform1i(p.get(), s->location, static_cast<GLint>(u.textures.back()));
+            }
+        }
+        g->stages.push_back(std::move(u));
+    }
+    fusedPrograms[key] = g;
+    return g;
+}
+
+bool ChainInstance::Impl::identityAtZeroWeight(const LoadedChain& chain, std::size_t pass,
+                                               Diagnostics& diags) {
+    const LoadedPass& lp = chain.passes[pass];
+    std::string key;
+    for (const auto& [name, value] : lp.params.all()) {
+        if (name == builtin::EffectWeight) {
+            continue;
+        }
+        key += name + '=';
+        for (double v : value.values) {
+            key += std::to_string(v) + ',';
+        }
+        key += value.texture.file + value.texture.generator + ';';
+    }
+    if (auto it = identityCache.find(pass); it != identityCache.end() && it->second.first == key) {
+        return it->second.second;
+    }
+    // The probe: the pass in float (no dither, no rounding) after a pass that makes its SourceColor unlike
+    // its SceneColor (shaders/common/probe.frag: 1 - c.gbar).
+    std::optional<std::string> probeShader = format::resolveFile("common/probe.frag", "", paths.shaderRoots);
+    if (!probeShader) {
+        return false;
+    }
+    auto probeMaterial = std::make_shared<format::MaterialDef>();
+    probeMaterial->path = "<identity probe>";
+    probeMaterial->shader.fragment = *probeShader;
+    LoadedChain probe;
+    LoadedPass first;
+    first.material = probeMaterial;
+    first.format = format::TextureFormat::R32G32B32A32F;
+    first.def.materialRef = "IdentityProbe.mat";
+    probe.passes.push_back(std::move(first));
+    LoadedPass copy = lp;
+    copy.format = format::TextureFormat::R32G32B32A32F;
+    copy.params.setFloats(std::string(builtin::EffectWeight), {0.0});
+    probe.passes.push_back(std::move(copy));
+    constexpr int w = 13;
+    constexpr int h = 7;
+    image::Image in = image::Image::allocate(w, h, 4, image::PixelType::F32, image::Encoding::Linear);
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            for (int c = 0; c < 4; ++c) {
+                const unsigned v =
+                    (static_cast<unsigned>(x * 4 + c) * 2654435761u) ^ (static_cast<unsigned>(y) * 40503u);
+                in.store(x, y, c, static_cast<float>((v >> 8) % 251u) / 250.0f);
+            }
+        }
+    }
+    bool identity = false;
+    Diagnostics quiet;
+    if (auto inst = ChainInstance::create(std::move(probe), *registries, paths, seed, quiet)) {
+        inst->impl_->isProbe = true;
+        plan::PlanOptions po;
+        po.outputType = image::PixelType::F32;
+        po.outputSpace = plan::Space::Linear;
+        po.fuse = false;
+        if (inst->prepare(w, h, image::Encoding::Linear, po, quiet)) {
+            gpu::TextureHandle tex = gpu::uploadImage(in);
+            FrameTime t;
+            t.seed = seed;
+            if (auto out =
+                    inst->run(tex.get(), t, 4, image::PixelType::F32, image::Encoding::Linear, quiet)) {
+                identity = out->width == w && out->height == h;
+                static constexpr int swizzle[4] = {1, 2, 3, 0}; // probe.frag's gbar
+                for (int y = 0; y < h && identity; ++y) {
+                    for (int x = 0; x < w && identity; ++x) {
+                        for (int c = 0; c < 4; ++c) {
+                            // Within 1e-5: a pass that samples through texture() at the interpolated pixel
+                            // centre mixes in ~1e-6 of its neighbours; any real effect on these values, which
+                            // are 1/250 apart, moves them by far more.
+                            identity = identity && std::fabs(out->sample(x, y, c) -
+                                                             (1.0f - in.sample(x, y, swizzle[c]))) <= 1e-5f;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    (void)diags; // the probe's own messages are not the user's: a probe that fails means "not the identity"
+    identityCache[pass] = {key, identity};
+    return identity;
+}
 
 ChainInstance::ChainInstance(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 ChainInstance::~ChainInstance() = default;
@@ -370,6 +581,16 @@ std::unique_ptr<ChainInstance> ChainInstance::create(LoadedChain chain, const Re
                                 "' but the material declares no <Texture Name=\"" + uname + "\"> for it");
             }
         }
+        if (pg.hook) {
+            pg.fusion.reason = "its class " + lp.def.className + " does GPU work of its own";
+        } else if (!sr.vertex.empty()) {
+            pg.fusion.reason = "it has its own vertex shader";
+        } else {
+            Diagnostics quiet;
+            if (std::optional<SourceText> text = SourceText::load(sr.fragment, quiet, "PPS011")) {
+                pg.fusion = shader::analyseFusion(text->text());
+            }
+        }
         impl->passes.push_back(std::move(pg));
     }
     {
@@ -386,6 +607,7 @@ std::unique_ptr<ChainInstance> ChainInstance::create(LoadedChain chain, const Re
         impl->controllers.push_back(c.info != nullptr && c.info->create ? c.info->create() : nullptr);
     }
     impl->vao = gpu::createVertexArray();
+    impl->vertexPath = *vertPath;
     std::unique_ptr<ChainInstance> inst(new ChainInstance(std::move(impl)));
     inst->chain_ = std::move(chain);
     return inst;
@@ -393,8 +615,18 @@ std::unique_ptr<ChainInstance> ChainInstance::create(LoadedChain chain, const Re
 
 std::vector<plan::PassSampling> ChainInstance::sampling() const {
     std::vector<plan::PassSampling> out;
-    for (const PassGpu& p : impl_->passes) {
-        out.push_back({p.sourceRect, p.sceneRect});
+    for (std::size_t i = 0; i < impl_->passes.size(); ++i) {
+        const PassGpu& p = impl_->passes[i];
+        plan::PassSampling ps;
+        ps.sourceRect = p.sourceRect;
+        ps.sceneRect = p.sceneRect;
+        ps.usesSource = p.usesSource;
+        ps.usesScene = p.usesScene;
+        ps.fusable = p.fusion.fusable && p.program != nullptr;
+        ps.perPixelSource = p.fusion.perPixelSource;
+        ps.textureUnits = static_cast<int>(p.textures.size()) + (p.usesScene ? 1 : 0);
+        ps.fusionNote = p.fusion.reason;
+        out.push_back(std::move(ps));
     }
     return out;
 }
@@ -408,11 +640,51 @@ bool ChainInstance::prepare(int width, int height, image::Encoding inputEncoding
     if (maxSize > 0) {
         o.maxTargetSize = std::min(o.maxTargetSize, static_cast<int>(maxSize));
     }
-    std::optional<plan::ChainPlan> p = plan::planChain(chain_, width, height, inputEncoding, o, diags);
-    if (!p) {
-        return false;
+    GLint maxUnits = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &maxUnits);
+    if (maxUnits > 0) {
+        o.maxFusedTextureUnits = std::min(o.maxFusedTextureUnits, static_cast<int>(maxUnits));
+    }
+    std::optional<plan::ChainPlan> p;
+    std::vector<std::shared_ptr<FusedGpu>> fused;
+    for (;;) {
+        p = plan::planChain(chain_, width, height, inputEncoding, o, diags);
+        if (!p) {
+            return false;
+        }
+        // A group whose fused program does not build runs pass by pass: its passes are planned again as not
+        // fusable (the note says why), which ends the loop.
+        bool again = false;
+        fused.assign(p->steps.size(), nullptr);
+        for (std::size_t si = 0; si < p->steps.size(); ++si) {
+            const plan::Step& st = p->steps[si];
+            if (st.fused.empty()) {
+                continue;
+            }
+            std::string why;
+            fused[si] = impl_->fusedProgram(chain_, st, why);
+            if (!fused[si]) {
+                for (int pass = st.pass, k = 0;; pass = st.fused[static_cast<std::size_t>(k++)].pass) {
+                    o.sampling[static_cast<std::size_t>(pass)].fusable = false;
+                    o.sampling[static_cast<std::size_t>(pass)].fusionNote =
+                        "its fused program did not build: " + why;
+                    if (static_cast<std::size_t>(k) == st.fused.size()) {
+                        break;
+                    }
+                }
+                again = true;
+            }
+        }
+        if (!again) {
+            break;
+        }
     }
     plan_ = std::move(*p);
+    impl_->fusedOfStep = std::move(fused);
+    fusionNotes_.clear();
+    for (const plan::PassSampling& ps : o.sampling) {
+        fusionNotes_.push_back(ps.fusable && ps.perPixelSource ? std::string() : ps.fusionNote);
+    }
     impl_->slots.clear();
     impl_->rectTwins.clear();
     for (const plan::Slot& s : plan_.slots) {
@@ -504,17 +776,127 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
         glGetTextureLevelParameteriv(input, 0, GL_TEXTURE_INTERNAL_FORMAT, &ifmt);
         makeTwin(-1, input, plan_.inputWidth, plan_.inputHeight, static_cast<GLenum>(ifmt));
     }
-    auto textureOf = [&](int step, bool rect) -> GLuint {
+    // Passes left out this frame: EffectWeight 0 on a pass that then returns its input (tested on the GPU by
+    // identityAtZeroWeight, before any of this frame's GL state is set: the probe renders too). A step left
+    // out is aliased to its source, whose output its readers read instead; the targets are then assigned for
+    // this frame from the plan's pool, so that no reader writes the target it reads.
+    std::vector<char> identityNow(chain_.passes.size(), 0);
+    for (const plan::Step& st : plan_.steps) {
+        if (st.kind != plan::StepKind::Pass) {
+            continue;
+        }
+        std::vector<int> order{st.pass};
+        for (const plan::FusedStage& f : st.fused) {
+            order.push_back(f.pass);
+        }
+        for (int pass : order) {
+            const LoadedPass& lp = chain_.passes[static_cast<std::size_t>(pass)];
+            const PassGpu& pg = im.passes[static_cast<std::size_t>(pass)];
+            const ParamValue* w = lp.params.find(std::string(builtin::EffectWeight));
+            if (!im.isProbe && w != nullptr && !w->values.empty() && w->values[0] == 0.0 && !pg.hook &&
+                pg.usesSource && !pg.sourceRect && !bypassed(static_cast<std::size_t>(pass)) &&
+                im.identityAtZeroWeight(chain_, static_cast<std::size_t>(pass), diags)) {
+                identityNow[static_cast<std::size_t>(pass)] = 1;
+            }
+        }
+    }
+    std::vector<int> alias(plan_.steps.size());
+    for (std::size_t si = 0; si < alias.size(); ++si) {
+        alias[si] = static_cast<int>(si);
+    }
+    std::vector<int> frameSlot(plan_.steps.size());
+    for (std::size_t si = 0; si < plan_.steps.size(); ++si) {
+        frameSlot[si] = plan_.steps[si].slot;
+    }
+    auto resolveIn = [](const std::vector<int>& a, int step) {
+        return step < 0 ? step : a[static_cast<std::size_t>(step)];
+    };
+    // The plan's greedy assignment again, on the steps that run: false when the pool is too small for it.
+    auto assignSlots = [&](const std::vector<int>& a, std::vector<int>& out) {
+        const std::size_t n = plan_.steps.size();
+        std::vector<int> lastUse(n, -1);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (a[i] != static_cast<int>(i)) {
+                continue;
+            }
+            for (int r : {plan_.steps[i].source, plan_.steps[i].scene}) {
+                const int e = resolveIn(a, r);
+                if (e >= 0) {
+                    lastUse[static_cast<std::size_t>(e)] =
+                        std::max(lastUse[static_cast<std::size_t>(e)], static_cast<int>(i));
+                }
+            }
+        }
+        const int output = resolveIn(a, plan_.outputStep);
+        if (output >= 0) {
+            lastUse[static_cast<std::size_t>(output)] = static_cast<int>(n);
+        }
+        std::vector<int> holder(plan_.slots.size(), -1);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (a[i] != static_cast<int>(i)) {
+                continue;
+            }
+            const plan::Step& st = plan_.steps[i];
+            int chosen = -1;
+            for (std::size_t sl = 0; sl < plan_.slots.size() && chosen < 0; ++sl) {
+                const plan::Slot& k = plan_.slots[sl];
+                const bool free =
+                    holder[sl] < 0 || lastUse[static_cast<std::size_t>(holder[sl])] < static_cast<int>(i);
+                if (free && k.width == st.width && k.height == st.height && k.format == st.format &&
+                    k.targetType == st.targetType && k.rect == st.rectOutput) {
+                    chosen = static_cast<int>(sl);
+                }
+            }
+            if (chosen < 0) {
+                return false;
+            }
+            holder[static_cast<std::size_t>(chosen)] = static_cast<int>(i);
+            out[i] = chosen;
+        }
+        return true;
+    };
+    for (std::size_t si = 0; si < plan_.steps.size(); ++si) {
+        const plan::Step& st = plan_.steps[si];
+        if (st.kind != plan::StepKind::Pass || !st.fused.empty() ||
+            static_cast<int>(si) == plan_.outputStep || st.rectOutput || st.scaleX != 1.0 ||
+            st.scaleY != 1.0 || !identityNow[static_cast<std::size_t>(st.pass)]) {
+            continue;
+        }
+        const int from = resolveIn(alias, st.source);
+        const auto [fw, fh] = from < 0
+                                  ? std::pair<int, int>{plan_.inputWidth, plan_.inputHeight}
+                                  : std::pair<int, int>{plan_.steps[static_cast<std::size_t>(from)].width,
+                                                        plan_.steps[static_cast<std::size_t>(from)].height};
+        if (fw != st.width || fh != st.height) {
+            continue;
+        }
+        std::vector<int> tryAlias = alias;
+        tryAlias[si] = from;
+        std::vector<int> trySlots = frameSlot;
+        if (!assignSlots(tryAlias, trySlots)) {
+            continue; // the pool has no target free for this frame's order: the pass runs
+        }
+        alias = std::move(tryAlias);
+        frameSlot = std::move(trySlots);
+        const LoadedPass& lp = chain_.passes[static_cast<std::size_t>(st.pass)];
+        PassReport& rep = reports_[static_cast<std::size_t>(st.pass)];
+        rep.name = lp.name();
+        rep.step = static_cast<int>(si);
+        rep.leftOut = "EffectWeight is 0, and then the pass returns its input (tested on the GPU)";
+    }
+    auto resolve = [&](int step) { return step < 0 ? step : alias[static_cast<std::size_t>(step)]; };
+    auto textureOf = [&](int requested, bool rect) -> GLuint {
+        const int step = resolve(requested);
         if (rect && im.rectTwins.count(step) != 0) {
             return im.rectTwins[step].get();
         }
         if (step < 0) {
             return input;
         }
-        return im.slots[static_cast<std::size_t>(plan_.steps[static_cast<std::size_t>(step)].slot)]
-            .texture.get();
+        return im.slots[static_cast<std::size_t>(frameSlot[static_cast<std::size_t>(step)])].texture.get();
     };
-    auto sizeOf = [&](int step) -> std::pair<int, int> {
+    auto sizeOf = [&](int requested) -> std::pair<int, int> {
+        const int step = resolve(requested);
         if (step < 0) {
             return {plan_.inputWidth, plan_.inputHeight};
         }
@@ -531,7 +913,14 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
     stepMs_.assign(plan_.steps.size(), 0.0);
     for (std::size_t si = 0; si < plan_.steps.size(); ++si) {
         const plan::Step& st = plan_.steps[si];
-        SlotGpu& slot = im.slots[static_cast<std::size_t>(st.slot)];
+        SlotGpu& slot = im.slots[static_cast<std::size_t>(frameSlot[si])];
+        if (alias[si] != static_cast<int>(si)) {
+            if (observer_) {
+                const auto [w, h] = sizeOf(static_cast<int>(si));
+                observer_(si, textureOf(static_cast<int>(si), false), w, h);
+            }
+            continue;
+        }
         // Records this step's time when the loop body ends, whichever way it ends.
         struct StepTimer {
             bool on;
@@ -596,7 +985,7 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
             if (const gpu::UniformInfo* u = cp.uniform("ppfx_Mode")) {
                 glProgramUniform1i(cp.get(), u->location, mode);
             }
-            setOutputRule(cp, st, si);
+            setOutputRule(cp, st, st.ditherSalt);
             glDrawArrays(GL_TRIANGLES, 0, 3);
             if (st.kind == plan::StepKind::Ingest && needRect.count(static_cast<int>(si)) != 0) {
                 makeTwin(static_cast<int>(si), slot.texture.get(), st.width, st.height, slot.internalFormat);
@@ -606,96 +995,193 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
             }
             continue;
         }
-        const LoadedPass& lp = chain_.passes[static_cast<std::size_t>(st.pass)];
-        PassGpu& pg = im.passes[static_cast<std::size_t>(st.pass)];
-        const ParameterBlock& params = hooked ? hookedParams : lp.params;
-        PassReport& rep = reports_[static_cast<std::size_t>(st.pass)];
-        rep.name = lp.name();
-        rep.material = lp.def.materialPath;
-        rep.fragmentShader = lp.material->shader.fragment;
-        rep.vertexShader =
-            lp.material->shader.vertex.empty() ? "(built-in fullscreen.vert)" : lp.material->shader.vertex;
-        rep.defines = lp.material->shader.defines;
-        rep.className = lp.def.className;
-        rep.sourceRect = pg.sourceRect;
-        rep.outputRule = pg.program->uniform("ppfx_OutputLimit") != nullptr;
-        rep.sceneRect = pg.sceneRect;
-        const GLuint prog = pg.program->get();
-        glUseProgram(prog);
-        auto put = [&](const std::string& name, const std::vector<double>& values) {
-            if (const gpu::UniformInfo* u = pg.program->uniform(name)) {
-                setUniform(prog, *u, values);
-                auto it = std::find_if(rep.uniforms.begin(), rep.uniforms.end(),
-                                       [&](const auto& e) { return e.first == name; });
-                if (it != rep.uniforms.end()) {
-                    it->second = values; // a runtime-filled value replaces the material's placeholder
+        // One program runs the step: the pass's own, or the fused program of its passes (st.fused), whose
+        // stages find their uniforms under their prefix.
+        const FusedGpu* fg = si < im.fusedOfStep.size() ? im.fusedOfStep[si].get() : nullptr;
+        // A fused stage with EffectWeight 0 that then returns its input is left out of this frame's program:
+        // rs is the step without it (its value was stored as the one before it was, so nothing changes).
+        plan::Step reduced;
+        const plan::Step* active = &st;
+        std::shared_ptr<FusedGpu> reducedProgram;
+        if (fg != nullptr) {
+            std::vector<int> order{st.pass};
+            std::vector<const plan::FusedStage*> ruleOf; // the rule of each stage's value (null: the step's)
+            for (const plan::FusedStage& f : st.fused) {
+                order.push_back(f.pass);
+                ruleOf.push_back(&f);
+            }
+            ruleOf.push_back(nullptr);
+            std::vector<std::size_t> kept;
+            for (std::size_t k = 0; k < order.size(); ++k) {
+                const LoadedPass& lp = chain_.passes[static_cast<std::size_t>(order[k])];
+                if (identityNow[static_cast<std::size_t>(order[k])] != 0) {
+                    PassReport& rep = reports_[static_cast<std::size_t>(order[k])];
+                    rep.name = lp.name();
+                    rep.step = static_cast<int>(si);
+                    rep.leftOut =
+                        "EffectWeight is 0, and then the pass returns its input (tested on the GPU)";
                 } else {
-                    rep.uniforms.emplace_back(name, values);
+                    kept.push_back(k);
                 }
             }
-        };
-        for (const auto& [name, value] : params.all()) {
-            if (value.type != format::ParamType::Texture) {
-                put(name, value.values);
+            if (kept.empty()) {
+                kept.push_back(order.size() - 1); // every stage the identity: one runs, as the step's output
+            }
+            if (kept.size() != order.size()) {
+                reduced = st;
+                reduced.pass = order[kept[0]];
+                reduced.fused.clear();
+                for (std::size_t a = 1; a < kept.size(); ++a) {
+                    // The value the stage reads: that of the kept stage before it, with that stage's rule.
+                    const plan::FusedStage* r = ruleOf[kept[a - 1]];
+                    reduced.fused.push_back(r != nullptr ? *r : plan::FusedStage{});
+                    reduced.fused.back().pass = order[kept[a]];
+                }
+                active = &reduced;
+                fg = nullptr;
+                if (!reduced.fused.empty()) {
+                    std::string why;
+                    reducedProgram = im.fusedProgram(chain_, reduced, why);
+                    if (!reducedProgram) {
+                        diags.error("PPS012", {},
+                                    "internal: a fused program without its weight-0 passes did not build: " +
+                                        why);
+                        return 0;
+                    }
+                    fg = reducedProgram.get();
+                }
             }
         }
-        // Runtime-filled names override whatever the material holds.
-        if (!params.has(std::string(builtin::EffectWeight))) {
-            put(std::string(builtin::EffectWeight), {1.0});
-        }
-        put(std::string(builtin::TargetDimension),
-            {static_cast<double>(st.width), static_cast<double>(st.height)});
-        put(std::string(builtin::SourceSizeUniform), {static_cast<double>(srcW), static_cast<double>(srcH)});
-        put(std::string(builtin::SceneSizeUniform), {static_cast<double>(scnW), static_cast<double>(scnH)});
-        // Kernels are in pixels of the texture the pass samples: SourceColor, or SceneColor for passes
-        // without it.
-        const bool kernelRect = pg.usesSource ? pg.sourceRect : pg.sceneRect;
-        const auto [kw, kh] = pg.usesSource || !pg.usesScene ? std::pair<int, int>{srcW, srcH}
-                                                             : std::pair<int, int>{scnW, scnH};
-        for (int n = 0;; ++n) {
-            const ParamValue* pk =
-                params.find(std::string(builtin::PixelKernel) + "[" + std::to_string(n) + "]");
-            if (pk == nullptr) {
-                break;
+        const plan::Step& rs = *active;
+        const gpu::Program& program =
+            fg != nullptr ? *fg->program : *im.passes[static_cast<std::size_t>(rs.pass)].program;
+        const GLuint prog = program.get();
+        glUseProgram(prog);
+        const std::size_t stageCount = fg != nullptr ? rs.fused.size() + 1 : 1;
+        for (std::size_t k = 0; k < stageCount; ++k) {
+            const int passIndex = k == 0 ? rs.pass : rs.fused[k - 1].pass;
+            const std::string prefix = fg != nullptr ? shader::fusedPrefix(k) : std::string();
+            const LoadedPass& lp = chain_.passes[static_cast<std::size_t>(passIndex)];
+            PassGpu& pg = im.passes[static_cast<std::size_t>(passIndex)];
+            const ParameterBlock& params = k == 0 && hooked ? hookedParams : lp.params;
+            PassReport& rep = reports_[static_cast<std::size_t>(passIndex)];
+            rep.name = lp.name();
+            rep.material = lp.def.materialPath;
+            rep.fragmentShader = lp.material->shader.fragment;
+            rep.vertexShader = lp.material->shader.vertex.empty() ? "(built-in fullscreen.vert)"
+                                                                  : lp.material->shader.vertex;
+            rep.defines = lp.material->shader.defines;
+            rep.className = lp.def.className;
+            rep.sourceRect = pg.sourceRect;
+            rep.outputRule = program.uniform("ppfx_OutputLimit") != nullptr;
+            rep.sceneRect = pg.sceneRect;
+            rep.step = static_cast<int>(si);
+            rep.fusedStage = fg != nullptr ? static_cast<int>(k) : -1;
+            auto put = [&](const std::string& name, const std::vector<double>& values) {
+                if (const gpu::UniformInfo* u = stageUniform(program, prefix, name)) {
+                    setUniform(prog, *u, values);
+                    auto it = std::find_if(rep.uniforms.begin(), rep.uniforms.end(),
+                                           [&](const auto& e) { return e.first == name; });
+                    if (it != rep.uniforms.end()) {
+                        it->second = values; // a runtime-filled value replaces the material's placeholder
+                    } else {
+                        rep.uniforms.emplace_back(name, values);
+                    }
+                }
+            };
+            for (const auto& [name, value] : params.all()) {
+                if (value.type != format::ParamType::Texture) {
+                    put(name, value.values);
+                }
             }
-            std::vector<double> tk = pk->values;
-            if (!kernelRect) {
-                tk[0] /= kw;
-                tk[1] /= kh;
+            // Runtime-filled names override whatever the material holds. A later stage reads the value of
+            // the one before it, which has the target's size.
+            const auto [inW, inH] = k == 0 ? sizeOf(st.source) : std::pair<int, int>{st.width, st.height};
+            if (!params.has(std::string(builtin::EffectWeight))) {
+                put(std::string(builtin::EffectWeight), {1.0});
             }
-            put(std::string(builtin::TexelKernel) + "[" + std::to_string(n) + "]", tk);
-        }
-        if (pg.usesSource) {
-            glBindTextureUnit(kSourceUnit, textureOf(st.source, pg.sourceRect));
-            glBindSampler(kSourceUnit, im.sampler(pg.sourceSampler, pg.sourceRect));
-            rep.textures.emplace_back(std::string(builtin::SourceColor),
-                                      st.source < 0 ? "input image"
-                                                    : "output of step " + std::to_string(st.source));
-        }
-        if (pg.usesScene) {
-            glBindTextureUnit(kSceneUnit, textureOf(st.scene, pg.sceneRect));
-            glBindSampler(kSceneUnit, im.sampler(pg.sceneSampler, pg.sceneRect));
-            rep.textures.emplace_back(
-                std::string(builtin::SceneColor),
-                st.scene < 0 ? "input image" : "ingested input (step " + std::to_string(st.scene) + ")");
-        }
-        for (BoundTexture& bt : pg.textures) {
-            glBindTextureUnit(bt.unit, bt.texture.get());
-            glBindSampler(bt.unit, im.sampler(bt.source, bt.target == GL_TEXTURE_RECTANGLE));
-            rep.textures.emplace_back(
-                bt.name, bt.source.generator.empty() ? bt.source.file : "generated: " + bt.source.generator);
-        }
-        GLuint extraUnit = kFirstTextureUnit + static_cast<GLuint>(pg.textures.size());
-        for (const auto& [name, texture] : hookTextures) {
-            if (const gpu::UniformInfo* u = pg.program->uniform(name)) {
-                glBindTextureUnit(extraUnit, texture);
-                glBindSampler(extraUnit, 0);
-                glProgramUniform1i(prog, u->location, static_cast<GLint>(extraUnit));
-                ++extraUnit;
-                rep.textures.emplace_back(name, "rendered by class " + lp.def.className);
+            put(std::string(builtin::TargetDimension),
+                {static_cast<double>(st.width), static_cast<double>(st.height)});
+            if (k == 0) { // the vertex shader's, which all stages share
+                put(std::string(builtin::SourceSizeUniform),
+                    {static_cast<double>(inW), static_cast<double>(inH)});
+                put(std::string(builtin::SceneSizeUniform),
+                    {static_cast<double>(scnW), static_cast<double>(scnH)});
+            }
+            // Kernels are in pixels of the texture the pass samples: SourceColor, or SceneColor for passes
+            // without it.
+            const bool kernelRect = pg.usesSource ? pg.sourceRect : pg.sceneRect;
+            const auto [kw, kh] = pg.usesSource || !pg.usesScene ? std::pair<int, int>{inW, inH}
+                                                                 : std::pair<int, int>{scnW, scnH};
+            for (int n = 0;; ++n) {
+                const ParamValue* pk =
+                    params.find(std::string(builtin::PixelKernel) + "[" + std::to_string(n) + "]");
+                if (pk == nullptr) {
+                    break;
+                }
+                std::vector<double> tk = pk->values;
+                if (!kernelRect) {
+                    tk[0] /= kw;
+                    tk[1] /= kh;
+                }
+                put(std::string(builtin::TexelKernel) + "[" + std::to_string(n) + "]", tk);
+            }
+            if (pg.usesSource) {
+                if (k == 0) {
+                    glBindTextureUnit(kSourceUnit, textureOf(st.source, pg.sourceRect));
+                    glBindSampler(kSourceUnit, im.sampler(pg.sourceSampler, pg.sourceRect));
+                }
+                rep.textures.emplace_back(
+                    std::string(builtin::SourceColor),
+                    k > 0 ? "pass " + std::to_string(k == 1 ? rs.pass : rs.fused[k - 2].pass) +
+                                " in the same program"
+                    : st.source < 0 ? "input image"
+                                    : "output of step " + std::to_string(st.source));
+            }
+            if (pg.usesScene) {
+                const GLuint unit = fg != nullptr ? fg->stages[k].scene : kSceneUnit;
+                glBindTextureUnit(unit, textureOf(st.scene, pg.sceneRect));
+                glBindSampler(unit, im.sampler(pg.sceneSampler, pg.sceneRect));
+                rep.textures.emplace_back(
+                    std::string(builtin::SceneColor),
+                    st.scene < 0 ? "input image" : "ingested input (step " + std::to_string(st.scene) + ")");
+            }
+            for (std::size_t t = 0; t < pg.textures.size(); ++t) {
+                BoundTexture& bt = pg.textures[t];
+                const GLuint unit = fg != nullptr ? fg->stages[k].textures[t] : bt.unit;
+                glBindTextureUnit(unit, bt.texture.get());
+                glBindSampler(unit, im.sampler(bt.source, bt.target == GL_TEXTURE_RECTANGLE));
+                rep.textures.emplace_back(bt.name, bt.source.generator.empty()
+                                                       ? bt.source.file
+                                                       : "generated: " + bt.source.generator);
+            }
+            if (k == 0 && fg == nullptr) {
+                GLuint extraUnit = kFirstTextureUnit + static_cast<GLuint>(pg.textures.size());
+                for (const auto& [name, texture] : hookTextures) {
+                    if (const gpu::UniformInfo* u = program.uniform(name)) {
+                        glBindTextureUnit(extraUnit, texture);
+                        glBindSampler(extraUnit, 0);
+                        glProgramUniform1i(prog, u->location, static_cast<GLint>(extraUnit));
+                        ++extraUnit;
+                        rep.textures.emplace_back(name, "rendered by class " + lp.def.className);
+                    }
+                }
+            }
+            if (fg != nullptr && k + 1 < stageCount) {
+                // The output rule of this stage's value, as the step it would have been would have applied.
+                const plan::FusedStage& fs = rs.fused[k];
+                if (const gpu::UniformInfo* u = program.uniform(shader::stageLimitUniform(k))) {
+                    glProgramUniform1f(prog, u->location, static_cast<float>(fs.outputLimit));
+                }
+                if (const gpu::UniformInfo* u = program.uniform(shader::stageDitherUniform(k))) {
+                    glProgramUniform1f(prog, u->location, static_cast<float>(fs.ditherAmplitude));
+                }
+                if (const gpu::UniformInfo* u = program.uniform(shader::stageSaltUniform(k))) {
+                    glProgramUniform1ui(prog, u->location, fs.ditherSalt);
+                }
             }
         }
-        setOutputRule(*pg.program, st, si);
+        setOutputRule(program, st, st.ditherSalt);
         glDrawArrays(GL_TRIANGLES, 0, 3);
         if (observer_) {
             observer_(si, slot.texture.get(), st.width, st.height);
@@ -707,10 +1193,11 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
         diags.error("PPG004", {}, "out of GPU memory while rendering");
         return 0;
     }
-    return plan_.outputStep < 0 ? input
-                                : im.slots[static_cast<std::size_t>(
-                                               plan_.steps[static_cast<std::size_t>(plan_.outputStep)].slot)]
-                                      .texture.get();
+    im.frameSlot = frameSlot;
+    return plan_.outputStep < 0
+               ? input
+               : im.slots[static_cast<std::size_t>(frameSlot[static_cast<std::size_t>(plan_.outputStep)])]
+                     .texture.get();
 }
 
 std::optional<image::Image> ChainInstance::run(GLuint input, const FrameTime& time, int outChannels,
@@ -729,7 +1216,7 @@ std::optional<image::Image> ChainInstance::run(GLuint input, const FrameTime& ti
     } else {
         fbo = impl_
                   ->slots[static_cast<std::size_t>(
-                      plan_.steps[static_cast<std::size_t>(plan_.outputStep)].slot)]
+                      impl_->frameSlot[static_cast<std::size_t>(plan_.outputStep)])]
                   .fbo.get();
     }
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);

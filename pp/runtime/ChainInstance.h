@@ -36,6 +36,9 @@ struct PassReport {
     // The runtime's output rule wraps the shader (false: the shader has not exactly one vec4 output, so its
     // values reach the target raw).
     bool outputRule = false;
+    int step = -1;       // the plan step that ran it (-1: left out by the plan)
+    int fusedStage = -1; // its place in that step's fused program (-1: the step runs it alone)
+    std::string leftOut; // not empty: the pass did not run this frame, and why
 };
 
 class ChainInstance {
@@ -57,6 +60,9 @@ public:
     [[nodiscard]] const LoadedChain& chain() const { return chain_; }
     [[nodiscard]] LoadedChain& chain() { return chain_; }
     [[nodiscard]] std::vector<plan::PassSampling> sampling() const;
+    // Per pass, after prepare(): why it does not run in the program of the pass before it (empty when it may;
+    // whether it does is the plan's: the size, format and neighbours decide).
+    [[nodiscard]] const std::vector<std::string>& fusionNotes() const { return fusionNotes_; }
 
     // Renders one frame from the uploaded input (a GL_TEXTURE_2D of the prepared size) and reads the result
     // back with the given channel count (3 or 4) and pixel type.
@@ -71,7 +77,9 @@ public:
     // Profiling waits for the GPU around every step of render(), so each step's time is its own (the viewer's
     // per-pass times; deferred renderers such as llvmpipe would otherwise charge work to later steps).
     void setProfiling(bool on) { profiling_ = on; }
-    // A bypassed pass copies its input into its target instead of running (the viewer's pass switch).
+    // A bypassed pass copies its input into its target instead of running (the viewer's pass switch). Needs a
+    // plan without fusion (PlanOptions::fuse false, as the viewer's): a pass fused after another is not its
+    // own step, and is not bypassed.
     void setBypassed(std::size_t pass, bool bypassed) {
         bypassed_.resize(std::max(bypassed_.size(), pass + 1), false);
         bypassed_[pass] = bypassed;
@@ -91,6 +99,7 @@ private:
     LoadedChain chain_;
     plan::ChainPlan plan_;
     std::vector<PassReport> reports_;
+    std::vector<std::string> fusionNotes_;
     bool profiling_ = false;
     std::vector<double> stepMs_;
     std::vector<bool> bypassed_;

@@ -239,6 +239,24 @@ preprocessShaderText(const std::string& path, const std::string& text, Stage sta
     return s;
 }
 
+std::optional<ShaderSource> preprocessParts(const std::vector<SourcePart>& parts, Stage stage,
+                                            const format::SearchPaths& paths, Diagnostics& diags) {
+    Expander ex(paths, diags);
+    bool ok = true;
+    for (const SourcePart& part : parts) {
+        ok = ex.expand(SourceText(part.path, part.text), 0) && ok;
+    }
+    if (!ok) {
+        return std::nullopt;
+    }
+    ShaderSource s;
+    s.stage = stage;
+    s.code = std::string("#version 450 core\n") +
+             (stage == Stage::Vertex ? "#define PPFX_VERTEX 1\n" : "#define PPFX_FRAGMENT 1\n") + ex.code();
+    s.files = ex.files();
+    return s;
+}
+
 std::optional<ShaderSource> preprocessShader(const std::string& path, Stage stage,
                                              const std::vector<std::pair<std::string, std::string>>& defines,
                                              const format::SearchPaths& paths, Diagnostics& diags,

@@ -48,6 +48,17 @@ preprocessShaderText(const std::string& path, const std::string& text, Stage sta
                      const std::vector<std::pair<std::string, std::string>>& defines,
                      const format::SearchPaths& paths, Diagnostics& diags, const std::string& epilogue = {});
 
+// One translation unit from several texts expanded in order by one expander, so that a #pragma once file
+// included by several of them appears once (the fused programs of shader/PassFusion.h). Each part is expanded
+// as a file of its own (its includes resolved from its folder, then the shader roots); the head is "#version
+// 450 core" and the stage's PPFX_VERTEX or PPFX_FRAGMENT. files() lists every part and include.
+struct SourcePart {
+    std::string path; // a file, or a name in angle brackets for generated text
+    std::string text;
+};
+std::optional<ShaderSource> preprocessParts(const std::vector<SourcePart>& parts, Stage stage,
+                                            const format::SearchPaths& paths, Diagnostics& diags);
+
 // The names of the global "out vec4 NAME;" declarations of preprocessed code (comments ignored), each once.
 std::vector<std::string> vec4Outputs(const std::string& code);
 

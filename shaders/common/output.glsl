@@ -33,12 +33,33 @@ float ppfx_ditherOffset(uvec2 pixel, uint salt) {
     return float(h >> 8u) * (1.0 / 16777216.0) - 0.5;
 }
 
-vec4 ppfx_applyOutputRule(vec4 c) {
-    if (ppfx_OutputLimit > 0.0) {
-        c = ppfx_saturateKeepNan(c, ppfx_OutputLimit);
+// The rule with explicit values: the last stage of a fused program uses the uniforms above, its intermediate
+// stages their own (shader/PassFusion.h).
+vec4 ppfx_outputRule(vec4 c, float limit, float ditherAmplitude, uint salt) {
+    if (limit > 0.0) {
+        c = ppfx_saturateKeepNan(c, limit);
     }
-    if (ppfx_DitherAmplitude > 0.0) {
-        c += vec4(ppfx_ditherOffset(uvec2(gl_FragCoord.xy), ppfx_DitherSalt) * ppfx_DitherAmplitude / 255.0);
+    if (ditherAmplitude > 0.0) {
+        c += vec4(ppfx_ditherOffset(uvec2(gl_FragCoord.xy), salt) * ditherAmplitude / 255.0);
+    }
+    return c;
+}
+
+vec4 ppfx_applyOutputRule(vec4 c) {
+    return ppfx_outputRule(c, ppfx_OutputLimit, ppfx_DitherAmplitude, ppfx_DitherSalt);
+}
+
+// What a render target stores of a value the output rule has been applied to, for the intermediate stages of
+// a fused program (which never reach a target): 0 RGBA32F (kept), 1 RGBA16F (rounded to half), 2 RGBA8
+// (clamped to [0, 1], rounded to 1/255), 3 RGBA8 of an R8G8B8 chain (the same, alpha 1: those targets mask
+// alpha writes and keep the 1 they were cleared to).
+vec4 ppfx_storeAs(vec4 c, int kind) {
+    if (kind == 1) {
+        return vec4(unpackHalf2x16(packHalf2x16(c.xy)), unpackHalf2x16(packHalf2x16(c.zw)));
+    }
+    if (kind >= 2) {
+        vec4 q = floor(clamp(c, 0.0, 1.0) * 255.0 + 0.5) / 255.0;
+        return kind == 3 ? vec4(q.rgb, 1.0) : q;
     }
     return c;
 }

@@ -39,7 +39,7 @@ format::SearchPaths searchPaths() {
 }
 
 std::optional<ChainRun> runChain(const std::vector<std::string>& chainFiles, const image::Image& input,
-                                 const runtime::FrameTime& time, int channels, bool dither) {
+                                 const runtime::FrameTime& time, int channels, bool dither, bool fuse) {
     glContext();
     Diagnostics diags;
     auto chain = runtime::loadChains(chainFiles, searchPaths(), registries(), {}, diags);
@@ -47,11 +47,11 @@ std::optional<ChainRun> runChain(const std::vector<std::string>& chainFiles, con
         ADD_FAILURE() << formatDiagnostics(diags);
         return std::nullopt;
     }
-    return runLoadedChain(std::move(*chain), input, time, channels, dither);
+    return runLoadedChain(std::move(*chain), input, time, channels, dither, fuse);
 }
 
 std::optional<ChainRun> runLoadedChain(runtime::LoadedChain loaded, const image::Image& input,
-                                       const runtime::FrameTime& time, int channels, bool dither) {
+                                       const runtime::FrameTime& time, int channels, bool dither, bool fuse) {
     glContext();
     Diagnostics diags;
     ChainRun run;
@@ -60,6 +60,7 @@ std::optional<ChainRun> runLoadedChain(runtime::LoadedChain loaded, const image:
     const bool floatIn = image::isFloat(input.type);
     plan::PlanOptions po;
     po.dither = dither;
+    po.fuse = fuse;
     po.outputType = floatOut ? image::PixelType::F32 : image::PixelType::U8;
     po.outputSpace = chain->passes.empty() ? (floatIn ? plan::Space::Linear : plan::Space::Srgb)
                                            : plan::workingSpace(chain->passes.back().format);

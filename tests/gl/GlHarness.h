@@ -32,14 +32,16 @@ struct ChainRun {
 
 // Runs chain files on input. The output is read back in the last pass's working space (no egress conversion)
 // as U8 for 8-bit chains and F32 for float chains, so values are exactly what the chain stored.
-// dither: the output rule's dither of 8-bit targets (plan::PlanOptions::dither).
+// dither: the output rule's dither of 8-bit targets (plan::PlanOptions::dither); fuse: per-pixel passes in
+// one program (plan::PlanOptions::fuse).
 std::optional<ChainRun> runChain(const std::vector<std::string>& chainFiles, const image::Image& input,
-                                 const runtime::FrameTime& time = {}, int channels = 4, bool dither = true);
+                                 const runtime::FrameTime& time = {}, int channels = 4, bool dither = true,
+                                 bool fuse = true);
 
 // The same for a chain already loaded (tests that edit a LoadedChain, e.g. to run a prefix of it).
 std::optional<ChainRun> runLoadedChain(runtime::LoadedChain chain, const image::Image& input,
                                        const runtime::FrameTime& time = {}, int channels = 4,
-                                       bool dither = true);
+                                       bool dither = true, bool fuse = true);
 
 // True when no channel of any pixel is NaN or Inf.
 bool allFinite(const reference::RefImage& img);

@@ -183,19 +183,23 @@ void main() { fragColor = texture(SourceColor, vTexCoord) - texture(SceneColor, 
                                          {"PostProcess/ColorInverse.mat", "PostProcess/ColorInverse.mat",
                                           "PostProcess/ColorInverse.mat", (dir / "Diff.mat").string()});
     image::Image in = makePattern(9, 5, 4, image::PixelType::F32);
-    auto run = runChain({chain}, in);
-    ASSERT_TRUE(run);
-    for (int y = 0; y < 5; ++y) {
-        for (int x = 0; x < 9; ++x) {
-            for (int k = 0; k < 3; ++k) {
-                const double c = in.sample(x, y, k);
-                EXPECT_NEAR(run->output.sample(x, y, k), 1.0 - 2.0 * c + 0.5,
-                            4e-6); // float32 arithmetic of 4 passes
+    for (bool fuse : {false, true}) {
+        SCOPED_TRACE(fuse ? "fused" : "pass by pass");
+        auto run = runChain({chain}, in, {}, 4, true, fuse);
+        ASSERT_TRUE(run);
+        for (int y = 0; y < 5; ++y) {
+            for (int x = 0; x < 9; ++x) {
+                for (int k = 0; k < 3; ++k) {
+                    const double c = in.sample(x, y, k);
+                    EXPECT_NEAR(run->output.sample(x, y, k), 1.0 - 2.0 * c + 0.5,
+                                4e-6); // float32 arithmetic of 4 passes
+                }
             }
         }
+        // Four same-size passes ping-pong over two pooled targets; fused (all four read their own pixel, the
+        // last SceneColor too), they are one step with one target.
+        EXPECT_EQ(run->plan.slots.size(), fuse ? 1u : 2u);
     }
-    // Four same-size passes ping-pong over two pooled targets.
-    EXPECT_EQ(run->plan.slots.size(), 2u);
 }
 
 TEST(RuntimeGLTest, SeveralChainsRunInSequenceAsOneChain) {

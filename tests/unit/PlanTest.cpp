@@ -306,3 +306,151 @@ TEST(PlanTest, PPR006TargetAboveTheLimit) {
 }
 
 } // namespace
+
+// Fusion and leaving out (docs/performance.md): the plan merges a per-pixel pass into the step of the pass it
+// reads when size, format and scale agree, keeps each value's dither salt, and drops passes nothing reads.
+namespace fusion {
+
+using namespace ppfx;
+using namespace ppfx::plan;
+using format::TextureFormat;
+
+PassSampling perPixel(int units = 0) {
+    PassSampling s;
+    s.fusable = true;
+    s.perPixelSource = true;
+    s.textureUnits = units;
+    return s;
+}
+
+PassSampling filter() { // may lead a fused step, not follow one
+    PassSampling s;
+    s.fusable = true;
+    return s;
+}
+
+TEST(PlanTest, ConsecutivePerPixelPassesShareOneStep) {
+    const auto c =
+        chainOf({makePass(TextureFormat::R8G8B8, 1, 1, 1), makePass(TextureFormat::R8G8B8, 1, 1, 2),
+                 makePass(TextureFormat::R8G8B8, 1, 1, 3), makePass(TextureFormat::R8G8B8, 1, 1, 4)});
+    PlanOptions o;
+    o.sampling = {filter(), perPixel(), perPixel(), perPixel()};
+    const ChainPlan p = mustPlan(c, 64, 32, image::Encoding::Srgb, o);
+    ASSERT_EQ(p.steps.size(), 1u);
+    EXPECT_EQ(p.unfusedSteps, 4);
+    const Step& s = p.steps[0];
+    EXPECT_EQ(s.pass, 0);
+    ASSERT_EQ(s.fused.size(), 3u);
+    EXPECT_EQ(s.lastPass(), 3);
+    // The values between the stages keep the rule and the salt of the steps they were: 8-bit, dithered, 0..2;
+    // the step's own output the last one's, 3.
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_EQ(s.fused[static_cast<std::size_t>(k)].pass, k + 1);
+        EXPECT_EQ(s.fused[static_cast<std::size_t>(k)].ditherSalt, static_cast<unsigned>(k));
+        EXPECT_DOUBLE_EQ(s.fused[static_cast<std::size_t>(k)].ditherAmplitude, kDitherAmplitude);
+        EXPECT_EQ(s.fused[static_cast<std::size_t>(k)].format, TextureFormat::R8G8B8);
+    }
+    EXPECT_EQ(s.ditherSalt, 3u);
+    EXPECT_EQ(p.slots.size(), 1u);
+    EXPECT_EQ(p.outputStep, 0);
+
+    o.fuse = false;
+    const ChainPlan apart = mustPlan(c, 64, 32, image::Encoding::Srgb, o);
+    ASSERT_EQ(apart.steps.size(), 4u);
+    for (std::size_t i = 0; i < 4; ++i) {
+        EXPECT_TRUE(apart.steps[i].fused.empty());
+        EXPECT_EQ(apart.steps[i].ditherSalt, static_cast<unsigned>(i));
+    }
+}
+
+TEST(PlanTest, FusionStopsAtScaleFormatFiltersAndLimits) {
+    // pass 1 is scaled (its own size), pass 3 changes the format (a Convert between), pass 4 is a filter.
+    const auto c = chainOf(
+        {makePass(TextureFormat::R16G16B16A16F, 1, 1, 1), makePass(TextureFormat::R16G16B16A16F, 0.5, 0.5, 2),
+         makePass(TextureFormat::R16G16B16A16F, 1, 1, 3), makePass(TextureFormat::R8G8B8A8, 1, 1, 4),
+         makePass(TextureFormat::R8G8B8A8, 1, 1, 5), makePass(TextureFormat::R8G8B8A8, 1, 1, 6)});
+    PlanOptions o;
+    o.sampling = {perPixel(), perPixel(), perPixel(), perPixel(), filter(), perPixel()};
+    const ChainPlan p = mustPlan(c, 64, 32, image::Encoding::Linear, o);
+    // Pass steps: [0], [1 + 2], [3], [4 + 5] (the Convert before 3 and the Egress stay).
+    std::vector<std::vector<int>> groups;
+    for (const Step& s : p.steps) {
+        if (s.kind == StepKind::Pass) {
+            std::vector<int> g{s.pass};
+            for (const FusedStage& f : s.fused) {
+                g.push_back(f.pass);
+            }
+            groups.push_back(g);
+        }
+    }
+    EXPECT_EQ(groups, (std::vector<std::vector<int>>{{0}, {1, 2}, {3}, {4, 5}}));
+    // A float value between stages: no dither, the half limit.
+    for (const Step& s : p.steps) {
+        if (s.kind == StepKind::Pass && s.pass == 1) {
+            ASSERT_EQ(s.fused.size(), 1u);
+            EXPECT_DOUBLE_EQ(s.fused[0].outputLimit, 65504.0);
+            EXPECT_DOUBLE_EQ(s.fused[0].ditherAmplitude, 0.0);
+            EXPECT_EQ(s.width, 32);
+        }
+    }
+
+    // Texture units: a stage that would take the program past its limit starts a new step.
+    const auto d =
+        chainOf({makePass(TextureFormat::R8G8B8, 1, 1, 1), makePass(TextureFormat::R8G8B8, 1, 1, 2),
+                 makePass(TextureFormat::R8G8B8, 1, 1, 3)});
+    PlanOptions u;
+    u.sampling = {perPixel(2), perPixel(2), perPixel(2)};
+    u.maxFusedTextureUnits = 5; // 1 (SourceColor) + 2 + 2 fit, + 2 more do not
+    EXPECT_EQ(mustPlan(d, 8, 8, image::Encoding::Srgb, u).steps.size(), 2u);
+    u.maxFusedTextureUnits = 16;
+    u.maxFusedPasses = 2;
+    EXPECT_EQ(mustPlan(d, 8, 8, image::Encoding::Srgb, u).steps.size(), 2u);
+    // A pass the instance marked not fusable (a class with GPU work, a failed build) stays alone.
+    u.maxFusedPasses = 32;
+    u.sampling[1].fusable = false;
+    EXPECT_EQ(mustPlan(d, 8, 8, image::Encoding::Srgb, u).steps.size(), 3u);
+}
+
+TEST(PlanTest, PassesBeforeOneThatIgnoresSourceColorAreLeftOut) {
+    const auto c =
+        chainOf({makePass(TextureFormat::R8G8B8, 0.5, 0.5, 1), makePass(TextureFormat::R8G8B8, 1, 1, 2),
+                 makePass(TextureFormat::R8G8B8, 1, 1, 3), makePass(TextureFormat::R8G8B8, 1, 1, 4)});
+    PlanOptions o;
+    o.sampling.resize(4);
+    o.sampling[2].usesSource = false; // pass 2 reads only SceneColor: passes 0 and 1 are not needed
+    o.fuse = false;
+    const ChainPlan p = mustPlan(c, 64, 32, image::Encoding::Srgb, o);
+    ASSERT_EQ(p.steps.size(), 2u);
+    EXPECT_EQ(p.steps[0].pass, 2);
+    EXPECT_EQ(p.steps[1].pass, 3);
+    EXPECT_EQ(p.steps[1].source, 0);
+    // The scale of a pass left out still applies to the ones after it.
+    EXPECT_EQ(p.steps[0].width, 32);
+    ASSERT_EQ(p.skipped.size(), 2u);
+    EXPECT_EQ(p.skipped[0].pass, 0);
+    EXPECT_EQ(p.skipped[1].pass, 1);
+    EXPECT_NE(p.skipped[0].reason.find("pass 2"), std::string::npos) << p.skipped[0].reason;
+    EXPECT_NE(p.skipped[0].reason.find("does not sample SourceColor"), std::string::npos);
+    EXPECT_EQ(p.slots.size(), 2u);
+
+    // Nothing is left out when every pass reads the one before.
+    o.sampling[2].usesSource = true;
+    EXPECT_TRUE(mustPlan(c, 64, 32, image::Encoding::Srgb, o).skipped.empty());
+}
+
+TEST(PlanTest, AnIngestNoPassReadsIsLeftOut) {
+    // An sRGB input to a float chain: the Ingest serves as the first pass's SourceColor and as SceneColor.
+    const auto c = chainOf({makePass(TextureFormat::R16G16B16A16F, 1, 1, 1)});
+    PlanOptions o;
+    o.sampling.resize(1);
+    EXPECT_EQ(kinds(mustPlan(c, 8, 8, image::Encoding::Srgb, o)),
+              (std::vector<StepKind>{StepKind::Ingest, StepKind::Pass, StepKind::Egress}));
+    o.sampling[0].usesSource = false;
+    o.sampling[0].usesScene = false; // a generator: reads neither
+    const ChainPlan p = mustPlan(c, 8, 8, image::Encoding::Srgb, o);
+    EXPECT_EQ(kinds(p), (std::vector<StepKind>{StepKind::Pass, StepKind::Egress}));
+    EXPECT_TRUE(p.skipped.empty()); // an Ingest is not a pass of the chain
+    EXPECT_EQ(p.steps[1].source, 0);
+}
+
+} // namespace fusion

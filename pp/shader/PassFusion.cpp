@@ -1,0 +1,404 @@
+#include "shader/PassFusion.h"
+
+#include "base/SourceText.h"
+
+#include <algorithm>
+#include <cctype>
+#include <regex>
+#include <set>
+#include <sstream>
+
+namespace ppfx::shader {
+
+namespace {
+
+bool isIdentChar(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+}
+
+// The identifiers of a piece of text, in order.
+std::vector<std::string> identifiers(const std::string& s) {
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < s.size();) {
+        if (isIdentChar(s[i]) && std::isdigit(static_cast<unsigned char>(s[i])) == 0) {
+            std::size_t e = i;
+            while (e < s.size() && isIdentChar(s[e])) {
+                ++e;
+            }
+            out.push_back(s.substr(i, e - i));
+            i = e;
+        } else if (isIdentChar(s[i])) {
+            while (i < s.size() && isIdentChar(s[i])) {
+                ++i; // a number (and its suffix)
+            }
+        } else {
+            ++i;
+        }
+    }
+    return out;
+}
+
+// Removes every "(...)" and "[...]" group (nested), so declarators are left with their names.
+std::string withoutGroups(const std::string& s, char open, char close) {
+    std::string out;
+    int depth = 0;
+    for (char c : s) {
+        if (c == open) {
+            ++depth;
+        } else if (c == close) {
+            depth = std::max(0, depth - 1);
+        } else if (depth == 0) {
+            out += c;
+        }
+    }
+    return out;
+}
+
+// Splits at commas outside parentheses and brackets.
+std::vector<std::string> splitDeclarators(const std::string& s) {
+    std::vector<std::string> parts;
+    std::string cur;
+    int depth = 0;
+    for (char c : s) {
+        if (c == '(' || c == '[') {
+            ++depth;
+        } else if (c == ')' || c == ']') {
+            --depth;
+        }
+        if (c == ',' && depth == 0) {
+            parts.push_back(cur);
+            cur.clear();
+        } else {
+            cur += c;
+        }
+    }
+    parts.push_back(cur);
+    return parts;
+}
+
+const std::set<std::string>& nonNames() {
+    static const std::set<std::string> words = {
+        "uniform", "const",    "in",        "out",      "inout",     "flat",    "smooth", "noperspective",
+        "highp",   "mediump",  "lowp",      "precise",  "invariant", "struct",  "layout", "buffer",
+        "shared",  "readonly", "writeonly", "coherent", "volatile",  "restrict"};
+    return words;
+}
+
+// The names one file-scope declaration (text up to its ';' or '{') introduces.
+void declarationNames(std::string decl, bool opensBrace, std::vector<std::string>& names) {
+    // layout(...) qualifiers carry parentheses that are not a function's.
+    static const std::regex layout(R"(\blayout\s*\([^)]*\))");
+    decl = std::regex_replace(decl, layout, " ");
+    const std::vector<std::string> ids = identifiers(decl);
+    if (ids.empty() || ids.front() == "precision") {
+        return;
+    }
+    auto add = [&](const std::string& n) {
+        if (!n.empty() && nonNames().count(n) == 0 &&
+            std::find(names.begin(), names.end(), n) == names.end()) {
+            names.push_back(n);
+        }
+    };
+    const std::size_t eq = decl.find('=');
+    const std::string head = decl.substr(0, eq);
+    const std::size_t paren = head.find('(');
+    if (paren != std::string::npos) {
+        // A function definition or prototype: the name is the identifier just before its parameter list.
+        const std::vector<std::string> before = identifiers(head.substr(0, paren));
+        if (!before.empty()) {
+            add(before.back());
+        }
+        return;
+    }
+    if (std::find(ids.begin(), ids.end(), "in") != ids.end()) {
+        return; // a shader input: its name must stay the vertex shader's (the builder declares them once)
+    }
+    if (opensBrace) {
+        // "struct Name {" or an interface block "uniform Name {": the type or block name.
+        if (!ids.empty()) {
+            add(ids.back());
+        }
+        return;
+    }
+    const std::vector<std::string> parts = splitDeclarators(decl);
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        std::string lhs = parts[i].substr(0, parts[i].find('='));
+        lhs = withoutGroups(lhs, '[', ']');
+        const std::vector<std::string> v = identifiers(lhs);
+        if (!v.empty()) {
+            add(v.back());
+        }
+    }
+}
+
+bool hasWord(const std::string& s, const std::string& word) {
+    const std::regex re("\\b" + word + "\\b");
+    return std::regex_search(s, re);
+}
+
+} // namespace
+
+std::string stripComments(const std::string& text) {
+    // Comments become one space (so tokens stay apart) and their newlines (so lines stay where they were);
+    // nothing longer: std::regex recurses once per character of a whitespace run.
+    std::string out;
+    out.reserve(text.size());
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text.compare(i, 2, "//") == 0) {
+            out += ' ';
+            while (i < text.size() && text[i] != '\n') {
+                ++i;
+            }
+            if (i < text.size()) {
+                out += '\n';
+            }
+        } else if (text.compare(i, 2, "/*") == 0) {
+            out += ' ';
+            i += 2;
+            while (i < text.size() && text.compare(i, 2, "*/") != 0) {
+                if (text[i] == '\n') {
+                    out += '\n';
+                }
+                ++i;
+            }
+            ++i; // the '/' of "*/"
+        } else {
+            out += text[i];
+        }
+    }
+    return out;
+}
+
+std::vector<std::string> fileScopeNames(const std::string& plain) {
+    std::vector<std::string> names;
+    std::string chunk;
+    int depth = 0;
+    bool lineStart = true;
+    bool directive = false;
+    for (char c : plain) {
+        if (c == '\n') {
+            lineStart = true;
+            directive = false;
+            if (depth == 0) {
+                chunk += ' ';
+            }
+            continue;
+        }
+        if (lineStart && c != ' ' && c != '\t') {
+            lineStart = false;
+            directive = c == '#';
+        }
+        if (directive) {
+            continue; // preprocessor lines declare nothing the compiler sees by name here
+        }
+        if (c == '{') {
+            if (depth == 0) {
+                declarationNames(chunk, true, names);
+                chunk.clear();
+            }
+            ++depth;
+            continue;
+        }
+        if (c == '}') {
+            depth = std::max(0, depth - 1);
+            continue;
+        }
+        if (depth > 0) {
+            continue;
+        }
+        if (c == ';') {
+            declarationNames(chunk, false, names);
+            chunk.clear();
+            continue;
+        }
+        chunk += c;
+    }
+    return names;
+}
+
+int replacePixelReads(std::string& plain, const std::string& value) {
+    // The reads of SourceColor at this fragment's own pixel. texture() at vTexCoord is one only when the
+    // source has the target's size; the planner fuses only such passes (no scale).
+    static const std::regex reads[] = {
+        std::regex(R"(\btexture\s*\(\s*SourceColor\s*,\s*vTexCoord\s*\))"),
+        std::regex(R"(\bppfx_texelAtPixel\s*\(\s*SourceColor\s*,\s*vTexCoord\s*,\s*TargetDimension\s*\))"),
+        std::regex(
+            R"(\btexelFetch\s*\(\s*SourceColor\s*,\s*ivec2\s*\(\s*gl_FragCoord\s*\.\s*xy\s*\)\s*,\s*0\s*\))"),
+    };
+    int count = 0;
+    for (const std::regex& re : reads) {
+        std::string out;
+        std::size_t last = 0;
+        for (std::sregex_iterator it(plain.begin(), plain.end(), re), e; it != e; ++it) {
+            out += plain.substr(last, static_cast<std::size_t>(it->position()) - last);
+            out += value;
+            // Keep the line count: a read written over several lines leaves its newlines behind.
+            const std::string m = it->str();
+            out += std::string(static_cast<std::size_t>(std::count(m.begin(), m.end(), '\n')), '\n');
+            last = static_cast<std::size_t>(it->position() + it->length());
+            ++count;
+        }
+        out += plain.substr(last);
+        plain = std::move(out);
+    }
+    return count;
+}
+
+FusionTraits analyseFusion(const std::string& text) {
+    FusionTraits t;
+    const std::string plain = stripComments(text);
+    t.globals = fileScopeNames(plain);
+    if (hasWord(plain, "discard")) {
+        t.reason = "it uses discard";
+        return t;
+    }
+    if (vec4Outputs(plain).size() > 1) {
+        t.reason = "it declares several outputs";
+        return t;
+    }
+    t.fusable = true;
+    if (hasWord(plain, "vSourcePixel") || hasWord(plain, "ppfx_SourceSize")) {
+        t.reason = "it uses vSourcePixel";
+        return t;
+    }
+    std::string rest = plain;
+    replacePixelReads(rest, "ppfx_fusedSource");
+    static const std::regex declaration(
+        R"(\buniform\s+(?:(?:highp|mediump|lowp)\s+)?sampler2D\s+SourceColor\s*;)");
+    rest = std::regex_replace(rest, declaration, " ");
+    if (hasWord(rest, "SourceColor")) {
+        t.reason = "it samples SourceColor away from its own pixel";
+        return t;
+    }
+    t.perPixelSource = true;
+    return t;
+}
+
+std::string fusedPrefix(std::size_t stage) {
+    return "ppfx_f" + std::to_string(stage) + "_";
+}
+
+std::string stageLimitUniform(std::size_t stage) {
+    return "ppfx_StageLimit" + std::to_string(stage);
+}
+std::string stageDitherUniform(std::size_t stage) {
+    return "ppfx_StageDither" + std::to_string(stage);
+}
+std::string stageSaltUniform(std::size_t stage) {
+    return "ppfx_StageSalt" + std::to_string(stage);
+}
+
+std::optional<ShaderSource> buildFusedShader(const std::vector<FusionStage>& stages,
+                                             const format::SearchPaths& paths, Diagnostics& diags) {
+    if (stages.size() < 2) {
+        diags.error("PPS012", {}, "internal: a fused program needs at least two passes");
+        return std::nullopt;
+    }
+    std::vector<SourcePart> parts;
+    std::vector<std::string> ownOutputs(stages.size()); // per stage: its own output, renamed; empty: shared
+    // The shader contract's inputs and shared output, declared once for every stage (a stage's own
+    // declarations of the inputs are removed below), and the value a later stage reads.
+    parts.push_back({"<fused prologue>", "#include \"common/postprocess.glsl\"\n"
+                                         "vec4 ppfx_fusedSource; // the previous stage's stored value\n"});
+    for (std::size_t k = 0; k < stages.size(); ++k) {
+        const FusionStage& st = stages[k];
+        std::optional<SourceText> text = SourceText::load(st.fragmentPath, diags, "PPS011", {});
+        if (!text) {
+            return std::nullopt;
+        }
+        const FusionTraits traits = analyseFusion(text->text());
+        if (!traits.fusable || (k > 0 && !traits.perPixelSource)) {
+            diags.error("PPS012", {st.fragmentPath, 0, 0}, "cannot fuse this pass: " + traits.reason);
+            return std::nullopt;
+        }
+        std::string plain = stripComments(text->text());
+        if (k > 0) {
+            replacePixelReads(plain, "ppfx_fusedSource");
+        }
+        static const std::regex inputs(
+            R"(\b(?:layout\s*\([^)]*\)\s*)?(?:(?:flat|smooth|noperspective|centroid)\s+)*in\s+)"
+            R"((?:(?:highp|mediump|lowp)\s+)?\w+\s+(?:vTexCoord|vSourcePixel|vScenePixel)\s*;)");
+        plain = std::regex_replace(plain, inputs, " ");
+        const std::string prefix = fusedPrefix(k);
+        // A pass that declares its own output keeps it as a plain global of its own (renamed with its other
+        // names); the generated main reads it there.
+        const std::vector<std::string> own = vec4Outputs(plain);
+        if (!own.empty()) {
+            const std::regex decl(
+                R"(\b(?:layout\s*\([^)]*\)\s*)?out\s+(?:(?:highp|mediump|lowp)\s+)?vec4\s+)" + own.front() +
+                R"(\s*;)");
+            plain = std::regex_replace(plain, decl, "vec4 " + own.front() + ";");
+            ownOutputs[k] = prefix + own.front();
+        }
+        std::ostringstream open;
+        std::ostringstream close;
+        open << "#define main " << prefix << "main\n";
+        close << "#undef main\n";
+        for (const std::string& g : traits.globals) {
+            if (g != "main") {
+                open << "#define " << g << " " << prefix << g << "\n";
+                close << "#undef " << g << "\n";
+            }
+        }
+        for (const auto& [name, value] : st.defines) {
+            open << "#define " << name << " " << value << "\n";
+            close << "#undef " << name << "\n";
+        }
+        parts.push_back({"<fused stage " + std::to_string(k) + ">", open.str()});
+        parts.push_back({st.fragmentPath, plain});
+        parts.push_back({"<fused stage " + std::to_string(k) + " end>", close.str()});
+    }
+    // The program's one output: the one the stages' shared files declare (common/postprocess.glsl's
+    // fragColor), else one of its own. A stage without its own output writes that one.
+    std::optional<ShaderSource> body = preprocessParts(parts, Stage::Fragment, paths, diags);
+    if (!body) {
+        return std::nullopt;
+    }
+    const std::vector<std::string> outputs = vec4Outputs(body->code);
+    if (outputs.size() > 1) {
+        diags.error("PPS012", {stages.front().fragmentPath, 0, 0},
+                    "cannot fuse these passes: their files declare " + std::to_string(outputs.size()) +
+                        " vec4 outputs");
+        return std::nullopt;
+    }
+    std::ostringstream main;
+    main << "#include \"common/output.glsl\"\n";
+    std::string out = outputs.empty() ? std::string() : outputs.front();
+    if (out.empty()) {
+        out = "ppfx_fusedOutput";
+        main << "layout(location = 0) out vec4 " << out << ";\n";
+    }
+    for (std::size_t k = 0; k < stages.size(); ++k) {
+        if (ownOutputs[k].empty()) {
+            if (outputs.empty()) {
+                diags.error("PPS012", {stages[k].fragmentPath, 0, 0},
+                            "cannot fuse this pass: it declares no vec4 output");
+                return std::nullopt;
+            }
+            ownOutputs[k] = out;
+        }
+    }
+    for (std::size_t k = 0; k + 1 < stages.size(); ++k) {
+        main << "uniform float " << stageLimitUniform(k) << ";\n"
+             << "uniform float " << stageDitherUniform(k) << ";\n"
+             << "uniform uint " << stageSaltUniform(k) << ";\n";
+    }
+    main << "void main() {\n";
+    for (std::size_t k = 0; k < stages.size(); ++k) {
+        main << "    " << fusedPrefix(k) << "main();\n";
+        if (k + 1 < stages.size()) {
+            main << "    ppfx_fusedSource = ppfx_storeAs(ppfx_outputRule(" << ownOutputs[k] << ", "
+                 << stageLimitUniform(k) << ", " << stageDitherUniform(k) << ", " << stageSaltUniform(k)
+                 << "), " << static_cast<int>(stages[k].store) << ");\n";
+        }
+    }
+    main << "    " << out << " = ppfx_applyOutputRule(" << ownOutputs.back() << ");\n}\n";
+    parts.push_back({"<fused main>", main.str()});
+    std::optional<ShaderSource> s = preprocessParts(parts, Stage::Fragment, paths, diags);
+    if (s) {
+        s->wrappedOutput = out;
+    }
+    return s;
+}
+
+} // namespace ppfx::shader
