@@ -5,7 +5,11 @@ find_package(fmt CONFIG REQUIRED)
 find_package(pugixml CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
-find_package(OpenImageIO CONFIG REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED) # only for the module libppfx_oiio.so and the tests' witness reads
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
+find_package(TIFF REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 
 # Debian's OpenImageIO config names /usr/include/opencv4 as an include directory although ppfx never uses OpenCV;

@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build pkg-config g++ clang libclang-rt-14-dev
   libglm-dev libopenimageio-dev openimageio-tools nlohmann-json3-dev
+  libpng-dev libjpeg62-turbo-dev libtiff-dev libopenexr-dev
   libegl-dev libgl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0
   libpugixml-dev libcli11-dev libfmt-dev
   libfreetype-dev fonts-dejavu-core libtinygltf-dev assimp-testmodels

@@ -16,6 +16,11 @@ endfunction()
 # CPU-only tests (parsing, planning, references, image files): label "cpu". They never create a GL context.
 file(GLOB PPFX_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 ppfx_test_executable(ppfx_unit_tests "cpu" ${PPFX_UNIT_TESTS})
+# The image file tests write and read some files with OpenImageIO directly, as an independent witness, and the
+# codec tests make fixtures ppfx never writes (palette PNGs, CMYK JPEGs, tiled or luminance/chroma EXRs,
+# planar TIFFs) with the format libraries themselves.
+target_link_libraries(ppfx_unit_tests PRIVATE OpenImageIO::OpenImageIO PNG::PNG JPEG::JPEG TIFF::TIFF
+  OpenEXR::OpenEXR)
 
 # Tests that need an OpenGL 4.5 context through EGL (llvmpipe here): label "gl".
 file(GLOB PPFX_GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp)

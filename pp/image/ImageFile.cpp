@@ -1,16 +1,21 @@
 #include "image/ImageFile.h"
 
-#include <OpenImageIO/imageio.h>
+#include "image/ExrCodec.h"
+#include "image/ImageCodec.h"
+#include "image/JpegCodec.h"
+#include "image/OiioCodec.h"
+#include "image/PngCodec.h"
+#include "image/TiffCodec.h"
+
 #include <algorithm>
 #include <atomic>
-#include <cmath>
 #include <cctype>
 #include <cerrno>
-#include <cstdint>
+#include <fcntl.h>
 #include <filesystem>
-#include <fstream>
-#include <limits>
 #include <new>
+#include <string_view>
+#include <sys/stat.h>
 #include <system_error>
 #include <unistd.h>
 
@@ -20,7 +25,88 @@ namespace fs = std::filesystem;
 
 namespace {
 
-enum class Format { Unknown, Png, Jpeg, Exr, Hdr, Tiff };
+using codec::at;
+using codec::Codec;
+
+// The codecs, created on first use. TIFF variants that libtiff's raw interface does not cover go to
+// OpenImageIO's TIFF reader in the module.
+const Codec& pngCodec() {
+    static const codec::PngCodec c;
+    return c;
+}
+const Codec& jpegCodec() {
+    static const codec::JpegCodec c;
+    return c;
+}
+const Codec& exrCodec() {
+    static const codec::ExrCodec c;
+    return c;
+}
+const Codec& hdrCodec() {
+    static const codec::OiioCodec c("hdr", "Radiance HDR files are");
+    return c;
+}
+const Codec& tiffCodec() {
+    static const codec::OiioCodec fallback(
+        "tiff", "TIFF files of this kind (palette, CMYK, YCbCr, Lab, bilevel or signed samples) are");
+    static const codec::TiffCodec c(fallback);
+    return c;
+}
+
+constexpr unsigned bit(PixelType t) {
+    return 1u << static_cast<unsigned>(t);
+}
+constexpr unsigned kAllTypes =
+    bit(PixelType::U8) | bit(PixelType::U16) | bit(PixelType::F16) | bit(PixelType::F32);
+
+struct FileFormat {
+    const char* displayName;
+    std::string_view extensions[2]; // lower case, without the dot; "" for none
+    bool alpha;
+    unsigned types; // bit(PixelType) of the types the format stores
+    PixelType (*defaultType)(PixelType input);
+    const Codec& (*codec)();
+    bool (*matches)(const unsigned char* head, std::size_t size); // the file's signature
+};
+
+// The formats, by extension. defaultType is the type written when the user asks for none (see ImageFile.h).
+const FileFormat kFormats[] = {
+    {"PNG",
+     {"png", ""},
+     true,
+     bit(PixelType::U8) | bit(PixelType::U16),
+     [](PixelType in) { return in == PixelType::U16 ? PixelType::U16 : PixelType::U8; },
+     pngCodec,
+     codec::PngCodec::matches},
+    {"JPEG",
+     {"jpg", "jpeg"},
+     false,
+     bit(PixelType::U8),
+     [](PixelType) { return PixelType::U8; },
+     jpegCodec,
+     codec::JpegCodec::matches},
+    {"OpenEXR",
+     {"exr", ""},
+     true,
+     bit(PixelType::F16) | bit(PixelType::F32),
+     [](PixelType in) { return in == PixelType::F32 ? PixelType::F32 : PixelType::F16; },
+     exrCodec,
+     codec::ExrCodec::matches},
+    {"Radiance HDR",
+     {"hdr", ""},
+     false,
+     bit(PixelType::F32),
+     [](PixelType) { return PixelType::F32; },
+     hdrCodec,
+     codec::OiioCodec::matchesRadiance},
+    {"TIFF",
+     {"tif", "tiff"},
+     true,
+     kAllTypes,
+     [](PixelType in) { return in; },
+     tiffCodec,
+     codec::TiffCodec::matches},
+};
 
 std::string lowerExtension(const std::string& path) {
     std::string ext = fs::path(path).extension().string();
@@ -32,118 +118,43 @@ std::string lowerExtension(const std::string& path) {
     return ext;
 }
 
-Format formatOf(const std::string& path) {
+const FileFormat* formatOf(const std::string& path) {
     const std::string ext = lowerExtension(path);
-    if (ext == "png") {
-        return Format::Png;
+    if (ext.empty()) {
+        return nullptr;
     }
-    if (ext == "jpg" || ext == "jpeg") {
-        return Format::Jpeg;
-    }
-    if (ext == "exr") {
-        return Format::Exr;
-    }
-    if (ext == "hdr") {
-        return Format::Hdr;
-    }
-    if (ext == "tif" || ext == "tiff") {
-        return Format::Tiff;
-    }
-    return Format::Unknown;
-}
-
-// OpenImageIO's plugin names; creating the writer by name keeps the choice independent of the temporary's
-// name.
-const char* oiioFormatName(Format f) {
-    switch (f) {
-    case Format::Png:
-        return "png";
-    case Format::Jpeg:
-        return "jpeg";
-    case Format::Exr:
-        return "openexr";
-    case Format::Hdr:
-        return "hdr";
-    case Format::Tiff:
-        return "tiff";
-    case Format::Unknown:
-        break;
-    }
-    return "";
-}
-
-const char* formatDisplayName(Format f) {
-    switch (f) {
-    case Format::Png:
-        return "PNG";
-    case Format::Jpeg:
-        return "JPEG";
-    case Format::Exr:
-        return "OpenEXR";
-    case Format::Hdr:
-        return "Radiance HDR";
-    case Format::Tiff:
-        return "TIFF";
-    case Format::Unknown:
-        break;
-    }
-    return "unknown";
-}
-
-OIIO::TypeDesc toTypeDesc(PixelType t) {
-    switch (t) {
-    case PixelType::U8:
-        return OIIO::TypeDesc::UINT8;
-    case PixelType::U16:
-        return OIIO::TypeDesc::UINT16;
-    case PixelType::F16:
-        return OIIO::TypeDesc::HALF;
-    case PixelType::F32:
-        return OIIO::TypeDesc::FLOAT;
-    }
-    return OIIO::TypeDesc::UINT8;
-}
-
-// OIIO's messages often end in a newline or are empty; a diagnostic wants one clean clause.
-std::string cleanError(std::string text) {
-    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) {
-        text.pop_back();
-    }
-    for (char& c : text) {
-        if (c == '\n') {
-            c = ' ';
+    for (const FileFormat& f : kFormats) {
+        if (ext == f.extensions[0] || ext == f.extensions[1]) {
+            return &f;
         }
     }
-    return text.empty() ? std::string("no details from OpenImageIO") : text;
+    return nullptr;
 }
 
-SourceLocation at(const std::string& path) {
-    return SourceLocation{path, 0, 0};
-}
-
-// The storage type read for a file: the native one where ppfx has it, float for everything else (32-bit and
-// signed integers, doubles), so values are never truncated.
-PixelType nativeType(const OIIO::ImageSpec& spec, int channels) {
-    OIIO::TypeDesc format = spec.format;
-    if (!spec.channelformats.empty()) {
-        // Mixed per-channel types (an EXR with half colour and float depth, say): one common type is needed.
-        format = spec.channelformats.front();
-        for (int c = 1; c < channels && c < static_cast<int>(spec.channelformats.size()); ++c) {
-            if (spec.channelformats[c] != format) {
-                return PixelType::F32;
+std::string extensionList() {
+    std::string list;
+    for (const FileFormat& f : kFormats) {
+        for (std::string_view e : f.extensions) {
+            if (!e.empty()) {
+                list += (list.empty() ? "." : ", .") + std::string(e);
             }
         }
     }
-    switch (format.basetype) {
-    case OIIO::TypeDesc::UINT8:
-        return PixelType::U8;
-    case OIIO::TypeDesc::UINT16:
-        return PixelType::U16;
-    case OIIO::TypeDesc::HALF:
-        return PixelType::F16;
-    default:
-        return PixelType::F32;
+    return list;
+}
+
+// The format a file's first bytes say it is: the extension's when they agree (or say nothing), else the
+// one they name, so that a JPEG saved as .png is still read, as OpenImageIO read it before.
+const FileFormat& detectFormat(const FileFormat& byExtension, const unsigned char* head, std::size_t size) {
+    if (byExtension.matches(head, size)) {
+        return byExtension;
     }
+    for (const FileFormat& f : kFormats) {
+        if (f.matches(head, size)) {
+            return f;
+        }
+    }
+    return byExtension;
 }
 
 bool readableFile(const std::string& path, Diagnostics& diags) {
@@ -157,147 +168,99 @@ bool readableFile(const std::string& path, Diagnostics& diags) {
         diags.error("PPI001", at(path), "cannot open image '" + path + "': it is a folder, not a file");
         return false;
     }
-    // OIIO reports a permission problem as an unrecognised format; testing first gives the real reason.
-    std::ifstream probe(path, std::ios::binary);
-    if (!probe) {
-        diags.error("PPI001", at(path),
-                    "cannot open image '" + path +
-                        "' for reading: " + std::error_code(errno, std::generic_category()).message());
+    return true;
+}
+
+std::string errnoText(int err) {
+    return std::error_code(err, std::generic_category()).message();
+}
+
+// The whole file, read once: the codecs decode from memory.
+bool readWholeFile(const std::string& path, std::vector<unsigned char>& bytes, Diagnostics& diags) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+        diags.error("PPI001", at(path), "cannot open image '" + path + "' for reading: " + errnoText(errno));
         return false;
     }
-    return true;
+    struct stat st {};
+    std::size_t expected = 0;
+    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+        expected = static_cast<std::size_t>(st.st_size);
+    }
+    bool ok = true;
+    try {
+        // The size is a hint: a file that grows or shrinks meanwhile is read to its actual end. One byte more
+        // than expected lets the read that finds the end fit without growing the buffer.
+        bytes.resize(expected > 0 ? expected + 1 : std::size_t{1} << 16);
+        std::size_t used = 0;
+        while (true) {
+            if (used == bytes.size()) {
+                bytes.resize(bytes.size() * 2);
+            }
+            const ssize_t n = ::read(fd, bytes.data() + used, bytes.size() - used);
+            if (n < 0 && errno == EINTR) {
+                continue;
+            }
+            if (n < 0) {
+                diags.error("PPI001", at(path), "cannot read image '" + path + "': " + errnoText(errno));
+                ok = false;
+                break;
+            }
+            if (n == 0) {
+                break;
+            }
+            used += static_cast<std::size_t>(n);
+        }
+        bytes.resize(used);
+    } catch (const std::bad_alloc&) {
+        diags.error("PPI001", at(path), "not enough memory to read image '" + path + "'");
+        ok = false;
+    }
+    ::close(fd);
+    return ok;
 }
 
 } // namespace
 
 std::optional<Image> readImage(const std::string& path, Diagnostics& diags, const ReadOptions& options) {
-    const Format format = formatOf(path);
-    if (format == Format::Unknown) {
+    const FileFormat* byExtension = formatOf(path);
+    if (byExtension == nullptr) {
         diags.error("PPI005", at(path),
                     "cannot read '" + path + "': unsupported file extension '" +
-                        fs::path(path).extension().string() +
-                        "' (ppfx reads .png, .jpg, .jpeg, .exr, .hdr, .tif, .tiff)");
+                        fs::path(path).extension().string() + "' (ppfx reads " + extensionList() + ")");
         return std::nullopt;
     }
     if (!readableFile(path, diags)) {
         return std::nullopt;
     }
-
-    // Keep colour and alpha exactly as stored: by default OIIO premultiplies unassociated alpha (PNG, TIFF)
-    // on read, which loses precision and the colour of transparent pixels.
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path, &config);
-    if (!in) {
-        diags.error("PPI002", at(path),
-                    "cannot decode image '" + path + "': not a valid image file or corrupt (" +
-                        cleanError(OIIO::geterror()) + ")");
+    codec::InputFile in;
+    in.path = path;
+    if (!readWholeFile(path, in.bytes, diags)) {
         return std::nullopt;
     }
-
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.depth > 1) {
-        diags.error("PPI003", at(path),
-                    "image '" + path + "' has an unsupported size " + std::to_string(spec.width) + "x" +
-                        std::to_string(spec.height) +
-                        (spec.depth > 1 ? "x" + std::to_string(spec.depth) + " (a volume)" : std::string()));
-        return std::nullopt;
-    }
-    if (spec.nchannels <= 0) {
-        diags.error("PPI003", at(path), "image '" + path + "' has no channels");
-        return std::nullopt;
-    }
-    const int channels = std::min(spec.nchannels, 4);
-    if (spec.nchannels > 4) {
-        std::string dropped;
-        for (int c = 4; c < spec.nchannels; ++c) {
-            const std::string name = c < static_cast<int>(spec.channelnames.size())
-                                         ? spec.channelnames[c]
-                                         : "channel " + std::to_string(c);
-            dropped += (dropped.empty() ? "" : ", ") + name;
-        }
-        diags.warning("PPI006", at(path),
-                      "image '" + path + "' has " + std::to_string(spec.nchannels) +
-                          " channels; only the first 4 are used (dropped: " + dropped + ")");
-    }
-
-    const PixelType type = nativeType(spec, channels);
-    // A corrupt header can claim any size; refuse what cannot be addressed instead of wrapping around.
-    const auto w = static_cast<std::uint64_t>(spec.width);
-    const auto h = static_cast<std::uint64_t>(spec.height);
-    const std::uint64_t limit = std::uint64_t{1} << 40;
-    if (w > limit / h || w * h > limit / (static_cast<std::uint64_t>(channels) * bytesPerChannel(type))) {
-        diags.error("PPI003", at(path),
-                    "image '" + path + "' is too large (" + std::to_string(spec.width) + "x" +
-                        std::to_string(spec.height) + ")");
-        return std::nullopt;
-    }
-
-    const bool floatType = isFloat(type);
-    const Encoding encoding = (floatType != options.invertEncodingGuess) ? Encoding::Linear : Encoding::Srgb;
-    Image img;
+    const FileFormat& format = detectFormat(*byExtension, in.bytes.data(), in.bytes.size());
     try {
-        img = Image::allocate(spec.width, spec.height, channels, type, encoding);
+        return format.codec().read(in, diags, options);
     } catch (const std::bad_alloc&) {
-        diags.error("PPI001", at(path),
-                    "not enough memory to read image '" + path + "' (" + std::to_string(spec.width) + "x" +
-                        std::to_string(spec.height) + ")");
-        return std::nullopt;
+        diags.error("PPI001", at(path), "not enough memory to read image '" + path + "'");
+    } catch (const std::exception& e) {
+        codec::reportCorrupt(diags, path, e.what());
     }
-
-    // read_image handles scanline and tiled files alike; it reads the current subimage, which open() set to
-    // the first one at mip level 0. Only the return value decides: OIIO also leaves harmless messages pending
-    // on reads that succeed.
-    const bool ok = in->read_image(0, 0, 0, channels, toTypeDesc(type), img.pixels.data());
-    if (!ok) {
-        diags.error("PPI002", at(path),
-                    "cannot read the pixels of image '" + path + "': the file is corrupt or truncated (" +
-                        cleanError(in->geterror()) + ")");
-        in->close();
-        return std::nullopt;
-    }
-    in->close();
-    (void)in->geterror(); // drop any pending message so OIIO does not print it at exit
-    return img;
+    return std::nullopt;
 }
 
 bool isSupportedExtension(const std::string& path) {
-    return formatOf(path) != Format::Unknown;
+    return formatOf(path) != nullptr;
 }
 
 PixelType defaultOutputType(const std::string& path, PixelType inputType) {
-    switch (formatOf(path)) {
-    case Format::Png:
-        return inputType == PixelType::U16 ? PixelType::U16 : PixelType::U8;
-    case Format::Jpeg:
-        return PixelType::U8;
-    case Format::Exr:
-        return inputType == PixelType::F32 ? PixelType::F32 : PixelType::F16;
-    case Format::Hdr:
-        return PixelType::F32;
-    case Format::Tiff:
-    case Format::Unknown:
-        break;
-    }
-    return inputType;
+    const FileFormat* f = formatOf(path);
+    return f != nullptr ? f->defaultType(inputType) : inputType;
 }
 
 bool fileSupportsType(const std::string& path, PixelType type) {
-    switch (formatOf(path)) {
-    case Format::Png:
-        return type == PixelType::U8 || type == PixelType::U16;
-    case Format::Jpeg:
-        return type == PixelType::U8;
-    case Format::Exr:
-        return type == PixelType::F16 || type == PixelType::F32;
-    case Format::Hdr:
-        return type == PixelType::F32;
-    case Format::Tiff:
-        return true;
-    case Format::Unknown:
-        break;
-    }
-    return false;
+    const FileFormat* f = formatOf(path);
+    return f != nullptr && (f->types & bit(type)) != 0;
 }
 
 Encoding fileEncoding(PixelType type) {
@@ -305,69 +268,11 @@ Encoding fileEncoding(PixelType type) {
 }
 
 bool fileSupportsAlpha(const std::string& path) {
-    const Format f = formatOf(path);
-    return f == Format::Png || f == Format::Exr || f == Format::Tiff;
+    const FileFormat* f = formatOf(path);
+    return f != nullptr && f->alpha;
 }
 
 namespace {
-
-// The bytes handed to OIIO and how they map onto the written channels.
-struct OutputPixels {
-    int channels = 0;
-    PixelType type = PixelType::U8; // of data
-    const std::byte* data = nullptr;
-    OIIO::stride_t xstride = 0;
-    std::vector<std::byte> owned; // only when channels had to be rearranged
-};
-
-// JPEG stores 1 or 3 channels, Radiance HDR only non-negative RGB: alpha is dropped (through the pixel stride,
-// no copy); HDR gets its own float RGB copy with grey replicated and values made representable.
-OutputPixels arrangeChannels(const Image& img, Format format) {
-    OutputPixels out;
-    const std::size_t bpc = bytesPerChannel(img.type);
-    out.type = img.type;
-    if (format == Format::Hdr) {
-        // RGBE has no sign, no NaN and no Inf: OpenImageIO's encoder wraps negative values around (-3 came back
-        // as 1). Store max(v, 0), NaN as 0, and clamp to the largest float so Inf stays the brightest value.
-        const std::size_t pixels = static_cast<std::size_t>(img.width) * img.height;
-        out.owned.resize(pixels * 3 * sizeof(float));
-        auto* dst = reinterpret_cast<float*>(out.owned.data());
-        for (int y = 0; y < img.height; ++y) {
-            for (int x = 0; x < img.width; ++x) {
-                for (int c = 0; c < 3; ++c) {
-                    const float v = img.sample(x, y, img.channels >= 3 ? c : 0);
-                    *dst++ = std::isnan(v) ? 0.0f : std::clamp(v, 0.0f, std::numeric_limits<float>::max());
-                }
-            }
-        }
-        out.channels = 3;
-        out.type = PixelType::F32;
-        out.data = out.owned.data();
-        out.xstride = static_cast<OIIO::stride_t>(3 * sizeof(float));
-        return out;
-    }
-    out.data = img.pixels.data();
-    out.xstride = static_cast<OIIO::stride_t>(img.channels * bpc);
-    out.channels = img.channels;
-    const bool noAlpha = format == Format::Jpeg || format == Format::Hdr;
-    if (noAlpha && (img.channels == 2 || img.channels == 4)) {
-        out.channels = img.channels - 1;
-    }
-    return out;
-}
-
-std::vector<std::string> channelNames(int channels) {
-    switch (channels) {
-    case 1:
-        return {"Y"};
-    case 2:
-        return {"Y", "A"};
-    case 3:
-        return {"R", "G", "B"};
-    default:
-        return {"R", "G", "B", "A"};
-    }
-}
 
 fs::path temporaryPath(const fs::path& target) {
     static std::atomic<unsigned> counter{0};
@@ -401,18 +306,17 @@ private:
 
 bool writeImageAtomic(const Image& img, const std::string& path, Diagnostics& diags,
                       const WriteOptions& options) {
-    const Format format = formatOf(path);
-    if (format == Format::Unknown) {
+    const FileFormat* format = formatOf(path);
+    if (format == nullptr) {
         diags.error("PPI005", at(path),
                     "cannot write '" + path + "': unsupported file extension '" +
-                        fs::path(path).extension().string() +
-                        "' (ppfx writes .png, .jpg, .jpeg, .exr, .hdr, .tif, .tiff)");
+                        fs::path(path).extension().string() + "' (ppfx writes " + extensionList() + ")");
         return false;
     }
-    const PixelType fileType = options.type.value_or(defaultOutputType(path, img.type));
-    if (!fileSupportsType(path, fileType)) {
+    const PixelType fileType = options.type.value_or(format->defaultType(img.type));
+    if ((format->types & bit(fileType)) == 0) {
         diags.error("PPI005", at(path),
-                    std::string("cannot write '") + path + "': " + formatDisplayName(format) +
+                    std::string("cannot write '") + path + "': " + format->displayName +
                         " files cannot store " + pixelTypeName(fileType) + " pixels");
         return false;
     }
@@ -434,67 +338,33 @@ bool writeImageAtomic(const Image& img, const std::string& path, Diagnostics& di
         return false;
     }
 
-    const OutputPixels pixels = arrangeChannels(img, format);
-    OIIO::ImageSpec spec(img.width, img.height, pixels.channels, toTypeDesc(fileType));
-    spec.channelnames = channelNames(pixels.channels);
-    spec.alpha_channel = (pixels.channels == 2 || pixels.channels == 4) ? pixels.channels - 1 : -1;
-    // Write colour and alpha as given; without this OIIO divides colour by alpha for PNG and TIFF.
-    spec.attribute("oiio:UnassociatedAlpha", 1);
-    if (!isFloat(fileType) && img.encoding == Encoding::Srgb) {
-        spec.attribute("oiio:ColorSpace", "sRGB");
-    }
-    switch (format) {
-    case Format::Png: {
-        const int level = std::clamp(options.pngCompression, 0, 9);
-        spec.attribute("png:compressionLevel", level);
-        spec.attribute("compression", "zip:" + std::to_string(level));
-        break;
-    }
-    case Format::Jpeg: {
-        const int quality = std::clamp(options.jpegQuality, 1, 100);
-        spec.attribute("Compression", "jpeg:" + std::to_string(quality));
-        spec.attribute("CompressionQuality", quality);
-        break;
-    }
-    case Format::Exr:
-        spec.attribute("compression", options.exrCompression);
-        break;
-    case Format::Tiff:
-        spec.attribute("compression", "zip");
-        break;
-    case Format::Hdr:
-    case Format::Unknown:
-        break;
-    }
-
-    std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(oiioFormatName(format));
-    if (!out) {
-        diags.error("PPI005", at(path),
-                    std::string("cannot write '") + path + "': OpenImageIO has no " +
-                        formatDisplayName(format) + " writer (" + cleanError(OIIO::geterror()) + ")");
-        return false;
-    }
-
+    // Declared before the file so that the descriptor is closed before the temporary is removed.
     TemporaryFile temp(temporaryPath(target));
-    if (!out->open(temp.path().string(), spec)) {
+    codec::OutputFile out;
+    if (!out.create(temp.path().string())) {
         diags.error("PPI004", at(path),
                     "cannot write '" + path + "': cannot create a file in '" + folder.string() + "' (" +
-                        cleanError(out->geterror()) + ")");
+                        out.error() + ")");
         return false;
     }
-    const bool written = out->write_image(toTypeDesc(pixels.type), pixels.data, pixels.xstride);
-    // close() flushes the encoder: a full disk often shows only here, so its result counts as much as the
-    // write's.
-    const bool closed = out->close();
-    // Only the return values decide: OIIO's TIFF writer leaves "failed TIFFWriteCustomDirectory() of the Exif
-    // data" pending on every successful write that carries no Exif tags, so has_error() would reject good
-    // files.
-    const std::string pending = out->geterror();
-    if (!written || !closed) {
-        diags.error("PPI004", at(path), "cannot write '" + path + "': " + cleanError(pending));
+    const std::string tempName = temp.path().string();
+    const codec::WriteJob job{img, fileType, path, tempName, options};
+    bool written = false;
+    try {
+        written = format->codec().write(job, out, diags);
+    } catch (const std::bad_alloc&) {
+        codec::reportWriteFailure(diags, path, "not enough memory to encode the image");
+    } catch (const std::exception& e) {
+        codec::reportWriteFailure(diags, path, e.what());
+    }
+    if (!written) {
         return false;
     }
-    out.reset();
+    // A full disk may show only when the last buffer is flushed or the file closed.
+    if (!out.close()) {
+        codec::reportWriteFailure(diags, path, out.error());
+        return false;
+    }
 
     fs::rename(temp.path(), target, ec);
     if (ec) {

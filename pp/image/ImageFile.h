@@ -1,7 +1,8 @@
-// Image files through OpenImageIO: reading in the file's native pixel type (no float conversion on the CPU,
-// which costs 300-450 ms per 4K image), and writing atomically (a temporary file in the same folder, then a
-// rename), so a crash or a failed encode never leaves a truncated output and never touches an existing file
-// until success.
+// Image files: reading in the file's native pixel type (no float conversion on the CPU, which costs 300-450
+// ms per 4K image), and writing atomically (a temporary file in the same folder, then a rename), so a crash
+// or a failed encode never leaves a truncated output and never touches an existing file until success. PNG,
+// JPEG, OpenEXR and TIFF go through their own libraries (image/ImageCodec.h); Radiance HDR and exotic TIFF
+// variants through OpenImageIO in the module libppfx_oiio.so, loaded on first use (image/OiioModule.h).
 #pragma once
 
 #include "base/Diagnostic.h"
@@ -32,8 +33,10 @@ std::optional<Image> readImage(const std::string& path, Diagnostics& diags, cons
 struct WriteOptions {
     std::optional<PixelType> type; // unset: defaultOutputType()
     int jpegQuality = 95;
-    std::string exrCompression = "zip"; // OpenImageIO "compression" attribute for EXR
-    int pngCompression = 6;             // zlib level 0-9 (1 is much faster on 4K images)
+    // EXR: none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa or dwab (OpenImageIO's names), optionally with
+    // a level ("zip:9", "dwaa:45"); an unknown name is PPI005.
+    std::string exrCompression = "zip";
+    int pngCompression = 6; // zlib level 0-9 (1 is much faster on 4K images)
 };
 
 // True for the extensions ppfx reads and writes: png, jpg/jpeg, exr, hdr, tif/tiff (case-insensitive).

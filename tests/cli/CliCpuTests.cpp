@@ -286,4 +286,64 @@ TEST(NoGpuTest, CommandsThatNeedTheGpuExitThree) {
     EXPECT_EQ(check.exitCode, 0) << check.err;
 }
 
+// ---------------------------------------------------------------------------------------------------------------
+// Start-up: OpenImageIO (about 260 shared libraries in Debian's build) is not loaded unless a file needs it
+
+// A Radiance HDR file of 2x1 pixels, written by hand (flat RGBE, no run-length encoding below 8 pixels).
+fs::path writeTinyHdr(const fs::path& path) {
+    std::string bytes = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 1 +X 2\n";
+    bytes += std::string("\x80\x40\x20\x81\x80\x80\x80\x80", 8); // (1, 0.5, 0.25) and (0.5, 0.5, 0.5)
+    return writeFile(path, bytes);
+}
+
+TEST(CliStartupTest, PpfxDoesNotLoadOpenImageIO) {
+    // The dynamic loader lists every library it loads, direct or not, with LD_DEBUG=libs.
+    const std::vector<std::string> args = {"check", (sourceDir() / "effects" / "Inverse.pp").string()};
+    const ProcessResult r = runPpfx(args, {"LD_DEBUG=libs"});
+    ASSERT_EQ(r.exitCode, 0) << describe(args, r);
+    ASSERT_NE(r.err.find("libc.so"), std::string::npos) << "LD_DEBUG had no effect:\n" << r.err;
+    EXPECT_EQ(r.err.find("OpenImageIO"), std::string::npos) << r.err;
+    // The module sits next to the binary, where ppfx looks for it first.
+    EXPECT_TRUE(fs::exists(ppfxBinary().parent_path() / "libppfx_oiio.so"));
+}
+
+TEST(CliStartupTest, PngInputsNeedNoModule) {
+    const fs::path dir = scratchDir("cli-no-module-png");
+    const fs::path in = dir / "in.png";
+    ASSERT_TRUE(writeTestImage(in, 6, 4, 3, image::PixelType::U8, image::Encoding::Srgb,
+                               [](int x, int y, int c) { return (x + y + c) / 12.0f; }));
+    const std::vector<std::string> args = {"explain", (sourceDir() / "effects" / "Inverse.pp").string(), "-i",
+                                           in.string(), "--no-gpu"};
+    const ProcessResult r = runPpfx(args, {"PPFX_OIIO_MODULE=/nonexistent/libppfx_oiio.so", "LD_DEBUG=libs"});
+    EXPECT_EQ(r.exitCode, 0) << describe(args, r);
+    EXPECT_EQ(r.err.find("OpenImageIO"), std::string::npos);
+}
+
+TEST(CliStartupTest, RadianceFilesLoadTheModule) {
+    const fs::path dir = scratchDir("cli-module-hdr");
+    const fs::path in = writeTinyHdr(dir / "in.hdr");
+    const std::vector<std::string> args = {"explain", (sourceDir() / "effects" / "Inverse.pp").string(), "-i",
+                                           in.string(), "--no-gpu"};
+    const ProcessResult r = runPpfx(args);
+    EXPECT_EQ(r.exitCode, 0) << describe(args, r);
+}
+
+TEST(CliStartupTest, MissingModuleIsPPI005NamingIt) {
+    const fs::path dir = scratchDir("cli-no-module-hdr");
+    const fs::path in = writeTinyHdr(dir / "in.hdr");
+    const std::vector<std::string> args = {"explain", (sourceDir() / "effects" / "Inverse.pp").string(), "-i",
+                                           in.string(), "--no-gpu"};
+    const ProcessResult r = runPpfx(args, {"PPFX_OIIO_MODULE=/nonexistent/libppfx_oiio.so"});
+    EXPECT_EQ(r.exitCode, 1) << describe(args, r);
+    EXPECT_NE(r.err.find("error[PPI005]"), std::string::npos) << describe(args, r);
+    EXPECT_NE(r.err.find("libppfx_oiio.so cannot be loaded"), std::string::npos) << describe(args, r);
+    EXPECT_NE(r.err.find("/nonexistent/libppfx_oiio.so"), std::string::npos) << describe(args, r);
+    // A file that is not a module of this build is named too.
+    const fs::path fake = writeFile(dir / "libppfx_oiio.so", "not a shared library");
+    const ProcessResult f = runPpfx(args, {"PPFX_OIIO_MODULE=" + fake.string()});
+    EXPECT_EQ(f.exitCode, 1) << describe(args, f);
+    EXPECT_NE(f.err.find("error[PPI005]"), std::string::npos) << describe(args, f);
+    EXPECT_NE(f.err.find(fake.string()), std::string::npos) << describe(args, f);
+}
+
 } // namespace

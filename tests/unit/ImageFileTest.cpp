@@ -309,7 +309,7 @@ struct RoundTripCase {
     const char* extension;
     PixelType type;
     int channels;
-    // What reading gives back: OIIO 2.4's TIFF writer stores half as 32-bit float (values unchanged).
+    // What reading gives back: ppfx's TIFF writer stores half as 32-bit float (values unchanged).
     std::optional<PixelType> readType = std::nullopt;
 };
 
