@@ -1,5 +1,5 @@
-// libFuzzer target: the .pp chain parser on arbitrary bytes (tests/fuzz/README.md). Any input must give a chain
-// or diagnostics, never a crash, a hang or a sanitizer report.
+// libFuzzer target: the .pp chain parser on arbitrary bytes (tests/fuzz/README.md). Any input must give a
+// chain or diagnostics, never a crash, a hang or a sanitizer report.
 #include "base/Diagnostic.h"
 #include "format/ChainParser.h"
 #include "format/SearchPaths.h"
@@ -9,7 +9,8 @@
 #include <string>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    static const ppfx::format::SearchPaths paths = ppfx::format::SearchPaths::forDataDir(PPFX_SOURCE_DATA_DIR);
+    static const ppfx::format::SearchPaths paths =
+        ppfx::format::SearchPaths::forDataDir(PPFX_SOURCE_DATA_DIR);
     ppfx::format::ClassNames classes;
     classes.known = [](std::string_view n) { return n == "PLPostProcessFunctionHDR"; };
     classes.all = {"PLPostProcessFunctionHDR"};

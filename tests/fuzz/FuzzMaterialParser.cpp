@@ -8,11 +8,12 @@
 #include <string>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    static const ppfx::format::SearchPaths paths = ppfx::format::SearchPaths::forDataDir(PPFX_SOURCE_DATA_DIR);
+    static const ppfx::format::SearchPaths paths =
+        ppfx::format::SearchPaths::forDataDir(PPFX_SOURCE_DATA_DIR);
     const std::string text(reinterpret_cast<const char*>(data), size);
     ppfx::Diagnostics diags;
-    auto material = ppfx::format::parseMaterialText(PPFX_SOURCE_DATA_DIR "/materials/PostProcess/fuzz.mat", text,
-                                                    paths, diags);
+    auto material = ppfx::format::parseMaterialText(PPFX_SOURCE_DATA_DIR "/materials/PostProcess/fuzz.mat",
+                                                    text, paths, diags);
     (void)material;
     (void)ppfx::formatDiagnostics(diags);
     return 0;

@@ -1,5 +1,5 @@
-// libFuzzer target: the shader preprocessor (includes, #version, the output epilogue) and the text analysis of
-// pass fusion (comments, file-scope names, per-pixel reads) on arbitrary bytes (tests/fuzz/README.md). The
+// libFuzzer target: the shader preprocessor (includes, #version, the output epilogue) and the text analysis
+// of pass fusion (comments, file-scope names, per-pixel reads) on arbitrary bytes (tests/fuzz/README.md). The
 // analysis uses std::regex, which recurses per character: long inputs must not overflow the stack.
 #include "base/Diagnostic.h"
 #include "format/SearchPaths.h"
@@ -11,7 +11,8 @@
 #include <string>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    static const ppfx::format::SearchPaths paths = ppfx::format::SearchPaths::forDataDir(PPFX_SOURCE_DATA_DIR);
+    static const ppfx::format::SearchPaths paths =
+        ppfx::format::SearchPaths::forDataDir(PPFX_SOURCE_DATA_DIR);
     const std::string text(reinterpret_cast<const char*>(data), size);
     ppfx::Diagnostics diags;
     auto s = ppfx::shader::preprocessShaderText(PPFX_SOURCE_DATA_DIR "/shaders/postprocess/fuzz.frag", text,
