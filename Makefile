@@ -5,7 +5,7 @@ PRESET_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 JOBS ?= $(shell nproc)
 DEMO_OUT ?= $(BUILD)/demo/sample-seed-example.png
 
-.PHONY: all setup configure build demo test gallery accuracy bench bench-quick clean format
+.PHONY: all setup configure build demo test gallery accuracy bench bench-quick fuzz clean format
 
 all: build
 
@@ -29,6 +29,13 @@ demo: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600 -LE bench
 	cd $(BUILD) && ctest -L bench -V --timeout 600
+	bash tests/fuzz/run.sh $(FUZZ_SECONDS)
+
+# A short run of every libFuzzer target (tests/fuzz/README.md; clang, ASan, UBSan, in build-fuzz/). make test runs
+# it last; FUZZ_SECONDS per target.
+FUZZ_SECONDS ?= 15
+fuzz: setup
+	bash tests/fuzz/run.sh $(FUZZ_SECONDS)
 
 # Renders every effect on the shipped photo and HDR image into docs/gallery/ (contact sheets + one image each).
 gallery: build
