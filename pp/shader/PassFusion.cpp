@@ -84,11 +84,43 @@ const std::set<std::string>& nonNames() {
     return words;
 }
 
+// decl without its "layout ( ... )" qualifiers (balanced parentheses; an unclosed one runs to the end).
+std::string withoutLayout(const std::string& decl) {
+    std::string out;
+    std::size_t i = 0;
+    while (i < decl.size()) {
+        const bool word = decl.compare(i, 6, "layout") == 0 && (i == 0 || !isIdentChar(decl[i - 1])) &&
+                          (i + 6 >= decl.size() || !isIdentChar(decl[i + 6]));
+        if (word) {
+            std::size_t j = i + 6;
+            while (j < decl.size() && std::isspace(static_cast<unsigned char>(decl[j])) != 0) {
+                ++j;
+            }
+            if (j < decl.size() && decl[j] == '(') {
+                int depth = 0;
+                for (; j < decl.size(); ++j) {
+                    if (decl[j] == '(') {
+                        ++depth;
+                    } else if (decl[j] == ')' && --depth == 0) {
+                        ++j;
+                        break;
+                    }
+                }
+                out += ' ';
+                i = j;
+                continue;
+            }
+        }
+        out += decl[i++];
+    }
+    return out;
+}
+
 // The names one file-scope declaration (text up to its ';' or '{') introduces.
 void declarationNames(std::string decl, bool opensBrace, std::vector<std::string>& names) {
-    // layout(...) qualifiers carry parentheses that are not a function's.
-    static const std::regex layout(R"(\blayout\s*\([^)]*\))");
-    decl = std::regex_replace(decl, layout, " ");
+    // layout(...) qualifiers carry parentheses that are not a function's. Removed by hand: a regex would
+    // recurse once per character of a long unclosed "layout(" (a stack overflow the fuzzer found).
+    decl = withoutLayout(decl);
     const std::vector<std::string> ids = identifiers(decl);
     if (ids.empty() || ids.front() == "precision") {
         return;
@@ -246,8 +278,27 @@ int replacePixelReads(std::string& plain, const std::string& value) {
 
 FusionTraits analyseFusion(const std::string& text) {
     FusionTraits t;
-    const std::string plain = stripComments(text);
-    t.globals = fileScopeNames(plain);
+    const std::string lines = stripComments(text);
+    t.globals = fileScopeNames(lines);
+    // The regular expressions below recurse once per character of a whitespace run they match: they see the
+    // text with every run made one space, and a shader with a run longer than any real one is not fused (the
+    // builder works on the text with its lines).
+    std::size_t run = 0;
+    std::size_t longest = 0;
+    std::string plain;
+    plain.reserve(lines.size());
+    for (char c : lines) {
+        const bool space = std::isspace(static_cast<unsigned char>(c)) != 0;
+        run = space ? run + 1 : 0;
+        longest = std::max(longest, run);
+        if (!(space && !plain.empty() && plain.back() == ' ')) {
+            plain += space ? ' ' : c;
+        }
+    }
+    if (longest > 4096) {
+        t.reason = "it has a run of more than 4096 blank characters";
+        return t;
+    }
     if (hasWord(plain, "discard")) {
         t.reason = "it uses discard";
         return t;

@@ -175,7 +175,12 @@ std::vector<std::string> vec4Outputs(const std::string& code) {
             plain += ' ';
             continue;
         }
-        plain += code[i];
+        // A whitespace run becomes one space: std::regex recurses once per character it matches with \s+, and
+        // a long run (tens of kilobytes, which the fuzzer tried) overflowed the stack.
+        const bool space = std::isspace(static_cast<unsigned char>(code[i])) != 0;
+        if (!(space && !plain.empty() && plain.back() == ' ')) {
+            plain += space ? ' ' : code[i];
+        }
     }
     std::vector<std::string> names;
     static const std::regex decl(

@@ -204,3 +204,20 @@ TEST(PassFusionTest, AStageThatIsNotPerPixelIsRefusedAfterTheFirst) {
 }
 
 } // namespace
+
+namespace {
+
+// Inputs the fuzzer taught us (tests/fuzz): std::regex recursed once per character of these runs and overflowed
+// the stack. They must be analysed (and refused or not) without crashing.
+TEST(PassFusionTest, LongRunsAndUnclosedLayoutsDoNotOverflowTheStack) {
+    const std::string layout = "layout(" + std::string(200000, 'x') + ";";
+    EXPECT_TRUE(fileScopeNames(layout).empty());
+    const std::string spaces = "uniform" + std::string(200000, ' ') + "sampler2D SourceColor;\nvoid main() {}\n";
+    const FusionTraits t = analyseFusion(spaces);
+    EXPECT_FALSE(t.fusable);
+    EXPECT_NE(t.reason.find("blank characters"), std::string::npos);
+    EXPECT_EQ(vec4Outputs("out" + std::string(200000, ' ') + "vec4 x;"), std::vector<std::string>{"x"});
+    EXPECT_EQ(vec4Outputs("out" + std::string(200000, '\n') + "vec4 y;"), std::vector<std::string>{"y"});
+}
+
+} // namespace
