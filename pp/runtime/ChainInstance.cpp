@@ -21,6 +21,10 @@ constexpr GLuint kSourceUnit = 0;
 constexpr GLuint kSceneUnit = 1;
 constexpr GLuint kFirstTextureUnit = 2;
 
+// PassReport::leftOut of a pass that did not run because of its EffectWeight 0 (alone or in a fused step).
+constexpr const char* kLeftOutAtZeroWeight =
+    "EffectWeight is 0, and then the pass returns its input (tested on the GPU)";
+
 int glComponents(GLenum t) {
     switch (t) {
     case GL_FLOAT:
@@ -882,7 +886,7 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
         PassReport& rep = reports_[static_cast<std::size_t>(st.pass)];
         rep.name = lp.name();
         rep.step = static_cast<int>(si);
-        rep.leftOut = "EffectWeight is 0, and then the pass returns its input (tested on the GPU)";
+        rep.leftOut = kLeftOutAtZeroWeight;
     }
     auto resolve = [&](int step) { return step < 0 ? step : alias[static_cast<std::size_t>(step)]; };
     auto textureOf = [&](int requested, bool rect) -> GLuint {
@@ -1018,8 +1022,7 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
                     PassReport& rep = reports_[static_cast<std::size_t>(order[k])];
                     rep.name = lp.name();
                     rep.step = static_cast<int>(si);
-                    rep.leftOut =
-                        "EffectWeight is 0, and then the pass returns its input (tested on the GPU)";
+                    rep.leftOut = kLeftOutAtZeroWeight;
                 } else {
                     kept.push_back(k);
                 }

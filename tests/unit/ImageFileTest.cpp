@@ -3,6 +3,7 @@
 // orientation and tiled reading are checked against files written and read with OpenImageIO directly.
 #include "image/ImageFile.h"
 
+#include "CodecTestSupport.h"
 #include "TestSupport.h"
 #include "image/Image.h"
 
@@ -226,20 +227,9 @@ TEST(ImageTest, StoreAndSampleFloat) {
 // ---------------------------------------------------------------------------------------------------------------
 // Files
 
-// A pattern that differs per position and channel, so a swapped, flipped or shifted image cannot pass. Float
-// values span -2..8 in steps exact in half.
-float pattern(int x, int y, int c, PixelType type) {
-    switch (type) {
-    case PixelType::U8:
-        return static_cast<float>((x * 37 + y * 91 + c * 53 + 11) % 256) / 255.0f;
-    case PixelType::U16:
-        return static_cast<float>((x * 4099 + y * 7919 + c * 12345 + 7) % 65536) / 65535.0f;
-    case PixelType::F16:
-    case PixelType::F32:
-        break;
-    }
-    return -2.0f + 0.25f * static_cast<float>((x * 7 + y * 13 + c * 5) % 41);
-}
+// A pattern that differs per position and channel, so a swapped, flipped or shifted image cannot pass (the
+// codec tests' own, CodecTestSupport.h).
+using codectest::pattern;
 
 Image makePattern(int w, int h, int channels, PixelType type) {
     Image img = Image::allocate(w, h, channels, type, fileEncoding(type));
