@@ -22,8 +22,14 @@ std::optional<SourceText> SourceText::load(const std::string& path, Diagnostics&
                                            const SourceLocation& requestedFrom) {
     SourceLocation where = requestedFrom.file.empty() ? SourceLocation{path, 0, 0} : requestedFrom;
     std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) {
+    const std::filesystem::file_status st = std::filesystem::status(path, ec);
+    if (std::filesystem::is_directory(st)) {
         diags.error(code, where, "'" + path + "' is a folder, not a file");
+        return std::nullopt;
+    }
+    // A named pipe or a device would block the read (a FIFO nobody writes to, forever) or never end.
+    if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+        diags.error(code, where, "'" + path + "' is not a regular file (a pipe, socket or device)");
         return std::nullopt;
     }
     std::ifstream in(path, std::ios::binary);

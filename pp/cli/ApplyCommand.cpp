@@ -2,6 +2,7 @@
 // file, or many (-i repeated, --input-list) into a folder: one GL context, one compiled chain, decoding of
 // the next image and encoding of the last overlapping the GPU work on the current one.
 #include "cli/ApplyJobs.h"
+#include "cli/CreatedFolders.h"
 #include "cli/Support.h"
 #include "gpu/ImageTransfer.h"
 #include "image/ImageFile.h"
@@ -196,9 +197,10 @@ int runApply(const ApplyOptions& o, const CommonOptions& common) {
     if (!chain) {
         return fail(kExitErrors);
     }
+    std::optional<CreatedFolders> outputFolder;
     if (jobs->batch) {
         std::error_code ec;
-        std::filesystem::create_directories(o.output, ec);
+        outputFolder.emplace(o.output, ec);
         if (!o.quiet && jobs->skipped > 0) {
             std::cerr << "ppfx: skipped " << jobs->skipped << " input(s) whose output exists\n";
         }
@@ -248,6 +250,7 @@ int runApply(const ApplyOptions& o, const CommonOptions& common) {
     const auto start = std::chrono::steady_clock::now();
     OutputWriter writer(o.quiet, 2);
     std::size_t failedInputs = 0;
+    bool contextLost = false;
     std::future<Decoded> next;
     for (std::size_t i = 0; i < jobs->jobs.size(); ++i) {
         const ApplyJob& job = jobs->jobs[i];
@@ -281,6 +284,7 @@ int runApply(const ApplyOptions& o, const CommonOptions& common) {
         po.outputType = outType;
         po.dither = o.dither == "on";
         po.fuse = !o.noFuse;
+        po.maxTargetBytes = common.maxGpuMemory;
         const image::Encoding fileEnc = image::fileEncoding(outType);
         po.outputSpace = o.outputSpace == "auto"
                              ? (fileEnc == image::Encoding::Srgb ? plan::Space::Srgb : plan::Space::Linear)
@@ -306,6 +310,18 @@ int runApply(const ApplyOptions& o, const CommonOptions& common) {
         gpu::TextureHandle tex = gpu::uploadImage(input);
         const int channels = runtime::outputChannels(inst->chain(), input.channels, job.output);
         std::optional<image::Image> result = inst->run(tex.get(), ft, channels, outType, fileEnc, jd);
+        // A lost context reads back anything: nothing of it is written, and nothing after it can run.
+        if (std::string lost = context->lossReason(); !lost.empty()) {
+            const std::size_t left = jobs->jobs.size() - i;
+            jd.error("PPG005", SourceLocation{job.input, 0, 0},
+                     lost + (left > 1 ? "; this image and the " + std::to_string(left - 1) +
+                                            " after it are not written (--skip-existing resumes)"
+                                      : "; this image is not written"));
+            printLocked(jd);
+            failedInputs += left;
+            contextLost = true;
+            break;
+        }
         if (!result) {
             jobFailed();
             continue;
@@ -319,6 +335,9 @@ int runApply(const ApplyOptions& o, const CommonOptions& common) {
     }
     const std::size_t written = writer.finish();
     const std::size_t failed = failedInputs + writer.failed();
+    if (written > 0 && outputFolder) {
+        outputFolder->keep();
+    }
     if (jobs->batch && !o.quiet) {
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         std::lock_guard<std::mutex> lock(OutputWriter::printMutex());
@@ -327,6 +346,9 @@ int runApply(const ApplyOptions& o, const CommonOptions& common) {
             std::cerr << ", " << failed << " failed";
         }
         std::cerr << " in " << s << " s\n";
+    }
+    if (contextLost) {
+        return kExitNoGpu;
     }
     if (failed == 0) {
         return kExitOk;

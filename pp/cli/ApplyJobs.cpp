@@ -30,6 +30,13 @@ std::optional<Shard> parseShard(const std::string& text) {
 namespace {
 
 bool readInputList(const std::string& path, std::vector<std::string>& out, Diagnostics& diags) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) { // a FIFO would block, a folder reads as empty
+        diags.error("PPR013", SourceLocation{path, 0, 0},
+                    std::filesystem::exists(path, ec) ? "the input list is not a regular file"
+                                                      : "the input list does not exist");
+        return false;
+    }
     std::ifstream in(path);
     if (!in) {
         diags.error("PPR013", SourceLocation{path, 0, 0}, "cannot read the input list");

@@ -138,6 +138,7 @@ int runExplain(const ExplainOptions& o, const CommonOptions& common) {
     po.outputType = enc == image::Encoding::Srgb ? image::PixelType::U8 : image::PixelType::F16;
     // --check-finite names the pass that first writes a non-finite value: every pass needs its own target.
     po.fuse = !o.noFuse && !o.checkFinite;
+    po.maxTargetBytes = common.maxGpuMemory;
 
     std::unique_ptr<gpu::EglContext> context;
     std::unique_ptr<runtime::ChainInstance> inst;

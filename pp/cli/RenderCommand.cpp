@@ -231,6 +231,7 @@ int runRender(const RenderOptions& o, const CommonOptions& common) {
         po.outputType = outType;
         po.dither = o.dither == "on";
         po.fuse = !o.noFuse;
+        po.maxTargetBytes = common.maxGpuMemory;
         po.outputSpace = fileEnc == image::Encoding::Srgb ? plan::Space::Srgb : plan::Space::Linear;
         if (!inst || !inst->prepare(width, height, imageEncoding, po, diags)) {
             return fail(kExitErrors);
@@ -239,6 +240,14 @@ int runRender(const RenderOptions& o, const CommonOptions& common) {
     const deferred::CameraState cam = deferred::CameraState::from(*camera, *scene, aspect);
     bool perFrame = false;
     framePath(o.output, 0, perFrame);
+    // A lost context reads back anything: nothing read after the loss is written.
+    const auto contextLost = [&] {
+        const std::string lost = context->lossReason();
+        if (!lost.empty()) {
+            diags.error("PPG005", SourceLocation{o.scene, 0, 0}, lost + "; nothing more is written");
+        }
+        return !lost.empty();
+    };
     for (int f = 0; f < o.frames; ++f) {
         runtime::FrameTime ft;
         ft.frame = f;
@@ -256,6 +265,9 @@ int runRender(const RenderOptions& o, const CommonOptions& common) {
             result = deferred::readRgbForFile(sr->image().texture.get(), width, height, imageEncoding,
                                               outType, o.dither == "on" ? plan::kDitherAmplitude : 0.0);
         }
+        if (contextLost()) {
+            return fail(kExitNoGpu);
+        }
         if (!result) {
             return fail(kExitErrors);
         }
@@ -269,6 +281,9 @@ int runRender(const RenderOptions& o, const CommonOptions& common) {
         if (!o.quiet) {
             std::cerr << "ppfx: wrote " << path << " (" << width << "x" << height << ")\n";
         }
+    }
+    if ((sr->hdrImage() != nullptr || !aovs.empty()) && contextLost()) {
+        return fail(kExitNoGpu);
     }
     if (const deferred::RenderTarget* hdr = sr->hdrImage()) {
         image::Image rgba = deferred::readTextureRgba(hdr->texture.get(), width, height);

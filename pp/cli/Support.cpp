@@ -2,6 +2,7 @@
 
 #include "classes/Builtins.h"
 #include "effects/DeferredClasses.h"
+#include "gpu/MemoryBudget.h"
 
 #include <iostream>
 
@@ -13,6 +14,17 @@ void addCommonOptions(CLI::App& cmd, CommonOptions& o) {
     cmd.add_option("--egl", o.egl,
                    "EGL platform: auto (a GPU device if present, else surfaceless), surfaceless, device")
         ->check(CLI::IsMember({"auto", "surfaceless", "device"}));
+    cmd.add_option_function<std::string>(
+           "--max-gpu-memory",
+           [&o](const std::string& v) { o.maxGpuMemory = gpu::parseByteSize(v).value_or(0); },
+           "the most memory a chain's render targets may take, e.g. 512M, 4G (default: what the driver "
+           "reports, "
+           "3/4 of the available memory on a software rasterizer)")
+        ->check(CLI::Validator(
+            [](std::string& v) {
+                return gpu::parseByteSize(v) ? std::string() : "expected a size such as 512M or 4G, got " + v;
+            },
+            "SIZE"));
 }
 
 format::SearchPaths searchPaths(const CommonOptions& o) {

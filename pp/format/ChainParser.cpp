@@ -1,6 +1,7 @@
 #include "format/ChainParser.h"
 
 #include "base/SourceText.h"
+#include "format/Limits.h"
 #include "format/MaterialResolver.h"
 #include "format/ParameterParser.h"
 #include "format/XmlDocument.h"
@@ -95,6 +96,7 @@ std::optional<ChainDef> parseChainText(const std::string& path, const std::strin
                         (list.empty() ? std::string() : " (known: " + list + ")"));
         return false;
     };
+    int passCount = 0;
     for (pugi::xml_node el : root.children()) {
         if (el.type() == pugi::node_pcdata &&
             std::string_view(el.value()).find_first_not_of(" \t\r\n") != std::string_view::npos) {
@@ -129,6 +131,13 @@ std::optional<ChainDef> parseChainText(const std::string& path, const std::strin
         } else if (name == "Pass") {
             PassDef pass;
             pass.location = doc->locate(el);
+            if (++passCount > kMaxPassesPerChain) {
+                if (passCount == kMaxPassesPerChain + 1) { // once, at the first pass beyond the limit
+                    diags.error("PPC021", pass.location,
+                                "more than " + std::to_string(kMaxPassesPerChain) + " passes in one chain");
+                }
+                continue;
+            }
             warnUnknownAttributes(*doc, el, {"Material", "Class", "TextureFormat"}, diags);
             pugi::xml_attribute mat = el.attribute("Material");
             if (!mat || *mat.value() == '\0') {

@@ -1,9 +1,11 @@
 #include "format/MaterialParser.h"
 
+#include "format/Limits.h"
 #include "format/ParameterParser.h"
 #include "format/XmlDocument.h"
 
 #include <set>
+#include <unordered_map>
 
 namespace ppfx::format {
 
@@ -127,18 +129,40 @@ std::optional<MaterialDef> parseMaterialText(const std::string& path, const std:
     def.path = path;
     const std::string baseDir = parentDir(path);
     bool haveShader = false;
+    // Name -> position in def.parameters: the duplicate and array checks stay linear in the file's size.
+    std::unordered_map<std::string, std::size_t> byName;
+    bool tooMany = false;
     // Parameters may sit directly under <Material> or grouped in <Parameters>, as in the original's .plfx.
     auto handleParameter = [&](pugi::xml_node el) {
+        if (tooMany) {
+            return;
+        }
         std::optional<ParameterDef> p = parseParameter(*doc, el, baseDir, paths, diags);
         if (!p) {
             return;
         }
-        if (const ParameterDef* first = def.find(p->name)) {
+        if (const auto first = byName.find(p->name); first != byName.end()) {
             Diagnostic& d =
                 diags.error("PPM008", p->location, "parameter '" + p->name + "' is declared twice");
-            d.notes.push_back(Diagnostic{Severity::Note, "", first->location, "first declared here", {}});
+            d.notes.push_back(Diagnostic{
+                Severity::Note, "", def.parameters[first->second].location, "first declared here", {}});
             return;
         }
+        if (p->index >= kMaxArrayElements) {
+            diags.error("PPM022", p->location,
+                        "array element '" + p->name + "' is beyond the limit of " +
+                            std::to_string(kMaxArrayElements) + " elements per array");
+            tooMany = true; // one error, not one per element after it
+            return;
+        }
+        if (def.parameters.size() >= static_cast<std::size_t>(kMaxParametersPerMaterial)) {
+            diags.error("PPM022", p->location,
+                        "more than " + std::to_string(kMaxParametersPerMaterial) +
+                            " parameters in one material");
+            tooMany = true;
+            return;
+        }
+        byName.emplace(p->name, def.parameters.size());
         def.parameters.push_back(std::move(*p));
     };
     for (pugi::xml_node el : root.children()) {
@@ -175,7 +199,7 @@ std::optional<MaterialDef> parseMaterialText(const std::string& path, const std:
     // Kernels must be contiguous from 0: the runtime fills TexelKernel[n] for n = 0, 1, ... (a hole would
     // silently drop the taps after it, as in the original).
     for (const ParameterDef& p : def.parameters) {
-        if (p.index > 0 && def.find(p.baseName + "[" + std::to_string(p.index - 1) + "]") == nullptr) {
+        if (p.index > 0 && byName.count(p.baseName + "[" + std::to_string(p.index - 1) + "]") == 0) {
             diags.error("PPM010", p.location,
                         "array element '" + p.name + "' has no predecessor " + p.baseName + "[" +
                             std::to_string(p.index - 1) + "]; array elements must be numbered 0, 1, 2, ...");

@@ -4,6 +4,7 @@
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
@@ -176,6 +177,9 @@ std::unique_ptr<EglContext> EglContext::create(const ContextOptions& options, Di
         diags.error("PPG002", {}, "the EGL display supports neither config-less nor surface-less contexts");
         return nullptr;
     }
+    // Reset notification first: with it a GPU reset is reported (lossReason) instead of leaving a context
+    // whose reads return garbage. EGL 1.5 has the attribute in core; a driver that refuses it gets the plain
+    // context.
     EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
                         4,
                         EGL_CONTEXT_MINOR_VERSION,
@@ -184,8 +188,20 @@ std::unique_ptr<EglContext> EglContext::create(const ContextOptions& options, Di
                         EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                         EGL_CONTEXT_OPENGL_DEBUG,
                         options.debug ? EGL_TRUE : EGL_FALSE,
+                        EGL_CONTEXT_OPENGL_RESET_NOTIFICATION_STRATEGY,
+                        EGL_LOSE_CONTEXT_ON_RESET,
                         EGL_NONE};
-    EGLContext ctx = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
+    const bool egl15 = major > 1 || (major == 1 && minor >= 5);
+    EGLContext ctx = EGL_NO_CONTEXT;
+    bool resetNotification = false;
+    if (egl15) {
+        ctx = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
+        resetNotification = ctx != EGL_NO_CONTEXT;
+    }
+    if (ctx == EGL_NO_CONTEXT) {
+        attribs[8] = EGL_NONE;
+        ctx = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
+    }
     if (ctx == EGL_NO_CONTEXT) {
         diags.error("PPG002", {},
                     "cannot create an OpenGL 4.5 core context on the EGL " + name +
@@ -201,6 +217,10 @@ std::unique_ptr<EglContext> EglContext::create(const ContextOptions& options, Di
     c->display_ = display;
     c->context_ = ctx;
     c->platformName_ = name;
+    c->resetNotification_ = resetNotification;
+    if (const char* fault = std::getenv("PPFX_FAULT_CONTEXT_LOSS_AFTER"); fault != nullptr) {
+        c->faultAfter_ = std::max(0L, std::atol(fault));
+    }
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &c->maxTextureSize_);
     return c;
 }
@@ -216,6 +236,26 @@ EglContext::~EglContext() {
 
 void EglContext::makeCurrent() const {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_);
+}
+
+std::string EglContext::lossReason() {
+    if (faultAfter_ >= 0 && checks_++ >= faultAfter_) {
+        return "the OpenGL context was lost (simulated by PPFX_FAULT_CONTEXT_LOSS_AFTER)";
+    }
+    if (!resetNotification_) {
+        return {}; // without notification the status is always GL_NO_ERROR
+    }
+    switch (glGetGraphicsResetStatus()) {
+    case GL_NO_ERROR:
+        return {};
+    case GL_GUILTY_CONTEXT_RESET:
+        return "the GPU was reset by ppfx's own work (a pass that ran too long?) and the OpenGL context was "
+               "lost";
+    case GL_INNOCENT_CONTEXT_RESET:
+        return "the GPU was reset by another program and the OpenGL context was lost";
+    default:
+        return "the GPU was reset and the OpenGL context was lost";
+    }
 }
 
 std::string EglContext::renderer() const {

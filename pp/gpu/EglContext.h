@@ -34,6 +34,14 @@ public:
     [[nodiscard]] const std::string& platformName() const { return platformName_; }
     [[nodiscard]] std::string renderer() const; // GL_RENDERER
     [[nodiscard]] int maxTextureSize() const { return maxTextureSize_; }
+    // Whether the context asked for reset notification (EGL 1.5's LOSE_CONTEXT_ON_RESET) and got it.
+    [[nodiscard]] bool resetNotification() const { return resetNotification_; }
+
+    // Empty while the context is usable; else why it is not: the GPU was reset (a driver timeout, a hung
+    // shader, a removed GPU) and took the context with it. After a reset every GL call does nothing and reads
+    // return anything, so a caller checks this before writing out what it read. PPFX_FAULT_CONTEXT_LOSS_AFTER=N
+    // makes the check after N good ones report a loss: the only way to test this path where no GPU resets.
+    [[nodiscard]] std::string lossReason();
 
 private:
     EglContext() = default;
@@ -41,6 +49,9 @@ private:
     void* context_ = nullptr;
     std::string platformName_;
     int maxTextureSize_ = 0;
+    bool resetNotification_ = false;
+    long faultAfter_ = -1; // PPFX_FAULT_CONTEXT_LOSS_AFTER; -1: none
+    long checks_ = 0;
 };
 
 EglPlatform eglPlatformFromName(const std::string& name, bool& ok);

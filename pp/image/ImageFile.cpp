@@ -177,16 +177,21 @@ std::string errnoText(int err) {
 
 // The whole file, read once: the codecs decode from memory.
 bool readWholeFile(const std::string& path, std::vector<unsigned char>& bytes, Diagnostics& diags) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    // O_NONBLOCK: opening a named pipe without a writer would otherwise wait forever; it is refused below.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     if (fd < 0) {
         diags.error("PPI001", at(path), "cannot open image '" + path + "' for reading: " + errnoText(errno));
         return false;
     }
     struct stat st {};
-    std::size_t expected = 0;
-    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
-        expected = static_cast<std::size_t>(st.st_size);
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        diags.error("PPI001", at(path),
+                    S_ISDIR(st.st_mode) ? "'" + path + "' is a folder, not an image file"
+                                        : "'" + path + "' is not a regular file (a pipe, socket or device)");
+        ::close(fd);
+        return false;
     }
+    const std::size_t expected = st.st_size > 0 ? static_cast<std::size_t>(st.st_size) : 0;
     bool ok = true;
     try {
         // The size is a hint: a file that grows or shrinks meanwhile is read to its actual end. One byte more

@@ -80,26 +80,30 @@ bool targetIsEightBit(const Step& st) {
     return st.format == format::TextureFormat::R8G8B8 || st.format == format::TextureFormat::R8G8B8A8;
 }
 
+std::size_t slotBytes(const Slot& s) {
+    std::size_t bpp = 4;
+    switch (s.targetType) {
+    case TargetType::Chain:
+        bpp = static_cast<std::size_t>(format::targetBytesPerPixel(s.format));
+        break;
+    case TargetType::U8:
+        bpp = 4;
+        break;
+    case TargetType::U16:
+    case TargetType::F16:
+        bpp = 8;
+        break;
+    case TargetType::F32:
+        bpp = 16;
+        break;
+    }
+    return static_cast<std::size_t>(s.width) * static_cast<std::size_t>(s.height) * bpp;
+}
+
 std::size_t ChainPlan::targetBytes() const {
     std::size_t total = 0;
     for (const Slot& s : slots) {
-        std::size_t bpp = 4;
-        switch (s.targetType) {
-        case TargetType::Chain:
-            bpp = static_cast<std::size_t>(format::targetBytesPerPixel(s.format));
-            break;
-        case TargetType::U8:
-            bpp = 4;
-            break;
-        case TargetType::U16:
-        case TargetType::F16:
-            bpp = 8;
-            break;
-        case TargetType::F32:
-            bpp = 16;
-            break;
-        }
-        total += static_cast<std::size_t>(s.width) * static_cast<std::size_t>(s.height) * bpp;
+        total += slotBytes(s);
     }
     return total;
 }
@@ -409,6 +413,14 @@ std::optional<ChainPlan> planChain(const runtime::LoadedChain& chain, int width,
         }
         owner[static_cast<std::size_t>(chosen)] = static_cast<int>(i);
         st.slot = chosen;
+    }
+    if (options.maxTargetBytes > 0 && plan.targetBytes() > options.maxTargetBytes) {
+        const auto mib = [](std::size_t b) { return std::to_string((b + (1u << 20) - 1) >> 20) + " MiB"; };
+        diags.error("PPR014", chain.location(),
+                    "the chain's render targets need " + mib(plan.targetBytes()) + " for a " +
+                        std::to_string(width) + "x" + std::to_string(height) + " input, above the limit of " +
+                        mib(options.maxTargetBytes) + " (--max-gpu-memory)");
+        return std::nullopt;
     }
     return plan;
 }

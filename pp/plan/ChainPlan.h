@@ -117,7 +117,13 @@ struct PlanOptions {
     int maxFusedTextureUnits =
         16; // units a fused program may use (the driver's limit, 2 kept for the engine)
     int maxFusedPasses = 32;
+    // The most memory the chain's render targets may take together (PPR014); 0: no limit. The instance sets
+    // the context's budget when this is 0 (gpu::memoryBudget), --max-gpu-memory sets it explicitly.
+    std::size_t maxTargetBytes = 0;
 };
+
+// The GPU memory of one pooled target.
+std::size_t slotBytes(const Slot& s);
 
 // What a step's target stores: the limit of its float type (65504, FLT_MAX) or 0 for integer targets, and
 // whether it holds 8 bits per channel.
@@ -136,7 +142,7 @@ struct ChainPlan {
     std::vector<SkippedPass> skipped; // passes whose output nothing reads
     int unfusedSteps = 0;             // the step count without fusion (explain's comparison)
     int slotsWithoutReuse = 0;        // targets the steps would need without liveness (one per step)
-    [[nodiscard]] std::size_t targetBytes() const; // GPU memory of all slots
+    [[nodiscard]] std::size_t targetBytes() const; // GPU memory of all slots (slotBytes summed)
 };
 
 // Reports PPR006 (a target larger than maxTargetSize) and returns nothing on error.

@@ -3,6 +3,7 @@
 #include "base/SourceText.h"
 #include "format/BuiltinNames.h"
 #include "gpu/ImageTransfer.h"
+#include "gpu/MemoryBudget.h"
 #include "image/ImageFile.h"
 #include "shader/PassFusion.h"
 #include "shader/ShaderSource.h"
@@ -550,7 +551,24 @@ std::unique_ptr<ChainInstance> ChainInstance::create(LoadedChain chain, const Re
                 if (!img) {
                     continue;
                 }
+                GLint maxSize = 0;
+                glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+                if (maxSize > 0 && (img->width > maxSize || img->height > maxSize)) {
+                    diags.error("PPR006", value.origin,
+                                "texture '" + name + "'" +
+                                    (value.texture.file.empty() ? "" : " ('" + value.texture.file + "')") +
+                                    " is " + std::to_string(img->width) + "x" + std::to_string(img->height) +
+                                    ", larger than the GPU's maximum texture size " +
+                                    std::to_string(maxSize));
+                    continue;
+                }
                 bt.texture = gpu::uploadImage(*img, bt.target);
+                if (glGetError() == GL_OUT_OF_MEMORY) {
+                    diags.error("PPG004", value.origin,
+                                "out of GPU memory uploading texture '" + name + "' (" +
+                                    std::to_string(img->width) + "x" + std::to_string(img->height) + ")");
+                    continue;
+                }
                 glProgramUniform1i(prog.get(), bt.location, static_cast<GLint>(bt.unit));
                 pg.textures.push_back(std::move(bt));
                 continue;
@@ -644,6 +662,9 @@ bool ChainInstance::prepare(int width, int height, image::Encoding inputEncoding
     if (maxSize > 0) {
         o.maxTargetSize = std::min(o.maxTargetSize, static_cast<int>(maxSize));
     }
+    if (o.maxTargetBytes == 0) {
+        o.maxTargetBytes = gpu::memoryBudget();
+    }
     GLint maxUnits = 0;
     glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &maxUnits);
     if (maxUnits > 0) {
@@ -697,10 +718,20 @@ bool ChainInstance::prepare(int width, int height, image::Encoding inputEncoding
         g.internalFormat = targetInternalFormat(s);
         g.texture = gpu::createTexture(g.target);
         glTextureStorage2D(g.texture.get(), 1, g.internalFormat, s.width, s.height);
+        // Checked at once: after a failed allocation the framebuffer would only say "incomplete".
+        if (glGetError() == GL_OUT_OF_MEMORY) {
+            diags.error("PPG004", chain_.location(),
+                        "out of GPU memory allocating a " + std::to_string(s.width) + "x" +
+                            std::to_string(s.height) + " render target (" +
+                            std::to_string((plan::slotBytes(s) + (1u << 20) - 1) >> 20) +
+                            " MiB; the chain's " + std::to_string(plan_.slots.size()) + " targets need " +
+                            std::to_string((plan_.targetBytes() + (1u << 20) - 1) >> 20) + " MiB)");
+            return false;
+        }
         g.fbo = gpu::createFramebuffer();
         glNamedFramebufferTexture(g.fbo.get(), GL_COLOR_ATTACHMENT0, g.texture.get(), 0);
         if (glCheckNamedFramebufferStatus(g.fbo.get(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-            diags.error("PPG003", {},
+            diags.error("PPG003", chain_.location(),
                         "cannot render into a " + std::to_string(s.width) + "x" + std::to_string(s.height) +
                             " target (framebuffer incomplete; out of GPU memory?)");
             return false;
@@ -711,7 +742,7 @@ bool ChainInstance::prepare(int width, int height, image::Encoding inputEncoding
         impl_->slots.push_back(std::move(g));
     }
     if (glGetError() == GL_OUT_OF_MEMORY) {
-        diags.error("PPG004", {},
+        diags.error("PPG004", chain_.location(),
                     "out of GPU memory allocating " + std::to_string(plan_.targetBytes() >> 20) +
                         " MiB of render targets");
         return false;
@@ -1193,7 +1224,7 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
     glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
     if (glGetError() == GL_OUT_OF_MEMORY) {
-        diags.error("PPG004", {}, "out of GPU memory while rendering");
+        diags.error("PPG004", chain_.location(), "out of GPU memory while rendering");
         return 0;
     }
     im.frameSlot = frameSlot;

@@ -29,6 +29,10 @@ bool parseOverride(const std::string& text, ParamOverride& out, std::string& pro
     return true;
 }
 
+SourceLocation LoadedChain::location() const {
+    return chains.empty() ? SourceLocation{} : SourceLocation{chains.front().path, 0, 0};
+}
+
 ControllerScope LoadedChain::scopeOf(const LoadedController& c) {
     ControllerScope scope;
     for (int i = c.firstPass; i < c.firstPass + c.passCount; ++i) {

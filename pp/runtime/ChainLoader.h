@@ -42,6 +42,8 @@ struct LoadedChain {
 
     // The passes a controller acts on, as pointers into passes (valid until passes is resized).
     [[nodiscard]] ControllerScope scopeOf(const LoadedController& c);
+    // The first chain file, for errors of the whole chain (its memory, its targets); empty when none.
+    [[nodiscard]] SourceLocation location() const;
 };
 
 // The static part of every controller: the EffectWeight rule (1 on every pass but the chain's last, which

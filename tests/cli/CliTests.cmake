@@ -32,7 +32,7 @@ function(ppfx_add_cli_test_executable name labels)
 endfunction()
 
 ppfx_add_cli_test_executable(ppfx_cli_gl_tests "cli;gl" CliGlTests.cpp EffectLibraryCliTests.cpp RenderCliTests.cpp
-  NonFiniteCliTests.cpp AccuracyCliTests.cpp BatchCliTests.cpp)
+  NonFiniteCliTests.cpp AccuracyCliTests.cpp BatchCliTests.cpp GlFaultCliTests.cpp)
 # The render tests write the project's scenes with ppfx-make-scenes.
 target_compile_definitions(ppfx_cli_gl_tests PRIVATE PPFX_MAKE_SCENES="$<TARGET_FILE:ppfx-make-scenes>")
 add_dependencies(ppfx_cli_gl_tests ppfx-make-scenes)
@@ -43,3 +43,15 @@ ppfx_add_cli_test_executable(ppfx_viewer_tests "viewer;gl" ViewerTests.cpp)
 target_compile_definitions(ppfx_viewer_tests PRIVATE PPFX_VIEWER="$<TARGET_FILE:ppfx-view>"
   PPFX_MAKE_SCENES="$<TARGET_FILE:ppfx-make-scenes>")
 add_dependencies(ppfx_viewer_tests ppfx-view ppfx-make-scenes)
+
+# The bad-input corpus (tests/badinput): one test per case folder. Cases that need a GL context are the
+# suite "Gl/" and carry "gl" instead of "cpu"; the second label script, included after the first, relabels them.
+ppfx_add_cli_test_executable(ppfx_badinput_tests "cli;cpu;badinput" BadInputCliTests.cpp BadInputCase.cpp)
+set(badinput_gl_labels ${CMAKE_CURRENT_BINARY_DIR}/ppfx_badinput_tests_gl_labels.cmake)
+file(WRITE ${badinput_gl_labels}
+  "foreach(t IN LISTS ppfx_badinput_tests_TESTS)\n"
+  "  if(t MATCHES \"^Gl/\")\n"
+  "    set_tests_properties(\"\${t}\" PROPERTIES LABELS \"cli;gl;badinput\")\n"
+  "  endif()\n"
+  "endforeach()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${badinput_gl_labels})

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/resource.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -110,6 +111,10 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
             static const char msg[] = "runProcess: chdir failed\n";
             (void)!::write(STDERR_FILENO, msg, sizeof msg - 1);
             ::_exit(127);
+        }
+        if (options.addressSpaceBytes > 0) {
+            const rlimit limit{options.addressSpaceBytes, options.addressSpaceBytes};
+            ::setrlimit(RLIMIT_AS, &limit);
         }
         ::execve(argv[0], argv.data(), envp.data());
         // Async-signal-safe: the message and errno in decimal, by hand.

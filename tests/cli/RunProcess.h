@@ -22,6 +22,9 @@ struct ProcessOptions {
     std::string stdinText; // written to the child's stdin, which is then closed
     std::vector<std::string>
         extraEnvironment; // "NAME=VALUE" entries added to (or replacing in) the environment
+    // RLIMIT_AS of the child, 0: unchanged. Allocations past it fail, as they would on a machine out of
+    // memory.
+    unsigned long addressSpaceBytes = 0;
 };
 
 // Runs program (a path, not looked up in PATH) with args (argv[1..]). Never throws; a failure to start is

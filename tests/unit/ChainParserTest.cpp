@@ -7,6 +7,7 @@
 #include "TestSupport.h"
 #include "base/Diagnostic.h"
 #include "classes/Builtins.h"
+#include "format/Limits.h"
 #include "format/XmlDocument.h"
 #include "runtime/Registries.h"
 
@@ -476,3 +477,23 @@ TEST(XmlDocumentTest, ParseIntegerIsStrict) {
 }
 
 } // namespace
+
+// Limits (docs/robustness.md): 1024 passes parse; the 1025th is one PPC021 at its element.
+TEST_F(ChainParserTest, PPC021MoreThanTheMaximumPasses) {
+    const auto chainOf = [](int n) {
+        std::string text = "<PostProcess Version=\"1\">\n";
+        for (int i = 0; i < n; ++i) {
+            text += "  <Pass Material=\"m.mat\" />\n";
+        }
+        return text + "</PostProcess>\n";
+    };
+    std::optional<ChainDef> c = parse(chainOf(kMaxPassesPerChain));
+    ASSERT_TRUE(c.has_value()) << formatDiagnostics(diags);
+    EXPECT_EQ(c->passes.size(), static_cast<std::size_t>(kMaxPassesPerChain));
+
+    diags = Diagnostics{};
+    c = parse(chainOf(kMaxPassesPerChain + 10));
+    EXPECT_FALSE(c.has_value());
+    EXPECT_EQ(countCode(diags, "PPC021"), 1u) << formatDiagnostics(diags);
+    EXPECT_TRUE(hasDiagAt(diags, "PPC021", Severity::Error, path, kMaxPassesPerChain + 2, 3));
+}

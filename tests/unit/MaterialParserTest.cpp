@@ -5,6 +5,7 @@
 #include "DiagnosticMatchers.h"
 #include "TestSupport.h"
 #include "base/Diagnostic.h"
+#include "format/Limits.h"
 #include "format/ParameterParser.h"
 
 #include <filesystem>
@@ -526,3 +527,40 @@ TEST(ParameterParserTest, ParseValues) {
 }
 
 } // namespace
+
+namespace {
+
+// Limits (docs/robustness.md): an array may run to index 4095; the element after that is one PPM022 at its
+// line, and the elements after it are not reported again.
+std::string kernel(int n) {
+    std::string body;
+    for (int i = 0; i < n; ++i) {
+        body += "  <Float2 Name=\"K[" + std::to_string(i) + "]\">0 0</Float2>\n";
+    }
+    return body;
+}
+
+} // namespace
+
+TEST_F(MaterialParserTest, PPM022ArraysEndAtTheLimit) {
+    std::optional<MaterialDef> m = parse(material(kernel(format::kMaxArrayElements)));
+    ASSERT_TRUE(m.has_value()) << formatDiagnostics(diags);
+    EXPECT_EQ(m->arrayLength("K"), format::kMaxArrayElements);
+
+    Diagnostics d;
+    m = parseMaterialText(path, material(kernel(format::kMaxArrayElements + 500)), paths, d);
+    EXPECT_FALSE(m.has_value());
+    ASSERT_EQ(d.all().size(), 1u) << formatDiagnostics(d);
+    EXPECT_TRUE(hasDiagAt(d, "PPM022", Severity::Error, path, 3 + format::kMaxArrayElements, 3));
+}
+
+TEST_F(MaterialParserTest, PPM022TooManyParameters) {
+    std::string body;
+    for (int i = 0; i <= format::kMaxParametersPerMaterial; ++i) {
+        body += "  <Float Name=\"p" + std::to_string(i) + "\">0</Float>\n";
+    }
+    std::optional<MaterialDef> m = parse(material(body));
+    EXPECT_FALSE(m.has_value());
+    ASSERT_EQ(diags.all().size(), 1u) << formatDiagnostics(diags);
+    EXPECT_TRUE(hasDiagAt(diags, "PPM022", Severity::Error, path, 3 + format::kMaxParametersPerMaterial, 3));
+}

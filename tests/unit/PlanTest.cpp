@@ -454,3 +454,28 @@ TEST(PlanTest, AnIngestNoPassReadsIsLeftOut) {
 }
 
 } // namespace fusion
+
+namespace {
+
+// The memory limit (PPR014): the targets' total may reach the limit, not pass it by one byte.
+TEST(PlanTest, PPR014TargetsAboveTheMemoryLimit) {
+    runtime::LoadedChain c = chainOf({makePass(TextureFormat::R32G32B32A32F, 1.0, 1.0, 2)});
+    c.chains.push_back(format::ChainDef{});
+    c.chains.back().path = "chain.pp";
+    const std::size_t bytes = mustPlan(c, 512, 512).targetBytes();
+    EXPECT_GE(bytes, std::size_t{4} << 20); // at least the RGBA32F pass target
+    PlanOptions o;
+    o.maxTargetBytes = bytes;
+    EXPECT_EQ(mustPlan(c, 512, 512, image::Encoding::Srgb, o).targetBytes(), bytes);
+
+    o.maxTargetBytes = bytes - 1;
+    Diagnostics diags;
+    EXPECT_FALSE(planChain(c, 512, 512, image::Encoding::Srgb, o, diags).has_value());
+    ASSERT_EQ(diags.all().size(), 1u) << formatDiagnostics(diags);
+    EXPECT_EQ(diags.all()[0].code, "PPR014");
+    EXPECT_EQ(diags.all()[0].location.file, "chain.pp");
+    const std::string mib = std::to_string((bytes + (1u << 20) - 1) >> 20) + " MiB for a 512x512 input";
+    EXPECT_NE(diags.all()[0].message.find(mib), std::string::npos) << diags.all()[0].message;
+}
+
+} // namespace

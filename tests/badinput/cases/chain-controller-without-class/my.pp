@@ -1,0 +1,6 @@
+<?xml version="1.0"?>
+<PostProcess Version="1">
+  <General TextureFormat="R8G8B8" />
+  <Controller />
+  <Pass Material="pass.mat" />
+</PostProcess>

@@ -1,0 +1,4 @@
+#include "common/postprocess.glsl"
+#include nowhere.glsl
+
+void main() { fragColor = vec4(1.0); }
