@@ -18,7 +18,7 @@ inline constexpr int kExitPartial = 4; // a batch wrote some outputs, and some i
 struct CommonOptions {
     std::vector<std::string> dataDirs; // --data-dir (repeatable): extra roots with materials/ and shaders/
     std::string egl = "auto";          // --egl auto|surfaceless|device
-    std::size_t maxGpuMemory = 0;      // --max-gpu-memory in bytes; 0: the context's budget (gpu::memoryBudget)
+    std::size_t maxGpuMemory = 0; // --max-gpu-memory in bytes; 0: the context's budget (gpu::memoryBudget)
 };
 
 void addCommonOptions(CLI::App& cmd, CommonOptions& o);

@@ -39,8 +39,9 @@ public:
 
     // Empty while the context is usable; else why it is not: the GPU was reset (a driver timeout, a hung
     // shader, a removed GPU) and took the context with it. After a reset every GL call does nothing and reads
-    // return anything, so a caller checks this before writing out what it read. PPFX_FAULT_CONTEXT_LOSS_AFTER=N
-    // makes the check after N good ones report a loss: the only way to test this path where no GPU resets.
+    // return anything, so a caller checks this before writing out what it read.
+    // PPFX_FAULT_CONTEXT_LOSS_AFTER=N makes the check after N good ones report a loss: the only way to test
+    // this path where no GPU resets.
     [[nodiscard]] std::string lossReason();
 
 private:
