@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstring>
 #include <fcntl.h>
+#include <fstream>
 #include <poll.h>
 #include <sys/resource.h>
 #include <sys/types.h>
@@ -44,9 +45,18 @@ std::string commandLine(const std::string& program, const std::vector<std::strin
     return line;
 }
 
-ProcessResult runProcess(const std::string& program, const std::vector<std::string>& args,
-                         const ProcessOptions& options) {
-    ProcessResult result;
+namespace {
+
+struct Spawned {
+    int pid = -1;
+    int in = -1; // the parent's ends of the three pipes
+    int out = -1;
+    int err = -1;
+};
+
+// Starts the child with its three standard streams on pipes. On failure, fills result (startFailed, 127).
+Spawned spawn(const std::string& program, const std::vector<std::string>& args, const ProcessOptions& options,
+              ProcessResult& result) {
     // Everything the child needs is prepared before fork: after it, only async-signal-safe calls.
     std::vector<std::string> storage;
     storage.push_back(program);
@@ -76,6 +86,7 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
     envp.push_back(nullptr);
     const char* cwd = options.workingDirectory.empty() ? nullptr : options.workingDirectory.c_str();
 
+    Spawned s;
     int outPipe[2] = {-1, -1};
     int errPipe[2] = {-1, -1};
     int inPipe[2] = {-1, -1};
@@ -88,7 +99,7 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
         result.startFailed = true;
         result.exitCode = 127;
         result.err = std::string("pipe: ") + std::strerror(errno);
-        return result;
+        return s;
     }
     const pid_t pid = ::fork();
     if (pid < 0) {
@@ -99,7 +110,7 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
         result.startFailed = true;
         result.exitCode = 127;
         result.err = std::string("fork: ") + std::strerror(errno);
-        return result;
+        return s;
     }
     if (pid == 0) {
         // The child: its own process group, so a timeout can kill what it started too.
@@ -136,14 +147,23 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
     closeFd(inPipe[0]);
     closeFd(outPipe[1]);
     closeFd(errPipe[1]);
+    s.pid = pid;
+    s.in = inPipe[1];
+    s.out = outPipe[0];
+    s.err = errPipe[0];
+    return s;
+}
 
+// Feeds stdin, then reads both output streams until they close or the deadline passes (the child is then
+// killed). Closes the three descriptors.
+void collect(Spawned& s, const ProcessOptions& options, std::chrono::steady_clock::time_point deadline,
+             ProcessResult& result) {
     // Feed stdin (small texts only: written before reading, then closed).
     if (!options.stdinText.empty()) {
         std::signal(SIGPIPE, SIG_IGN);
         std::size_t done = 0;
         while (done < options.stdinText.size()) {
-            const ssize_t n =
-                ::write(inPipe[1], options.stdinText.data() + done, options.stdinText.size() - done);
+            const ssize_t n = ::write(s.in, options.stdinText.data() + done, options.stdinText.size() - done);
             if (n < 0 && errno == EINTR) {
                 continue;
             }
@@ -153,11 +173,9 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
             done += static_cast<std::size_t>(n);
         }
     }
-    closeFd(inPipe[1]);
+    closeFd(s.in);
 
-    const auto deadline = std::chrono::steady_clock::now() +
-                          std::chrono::milliseconds(static_cast<long long>(options.timeoutSeconds * 1000.0));
-    int fds[2] = {outPipe[0], errPipe[0]};
+    int fds[2] = {s.out, s.err};
     std::string* sinks[2] = {&result.out, &result.err};
     char buf[65536];
     while (fds[0] >= 0 || fds[1] >= 0) {
@@ -165,8 +183,8 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
             deadline - std::chrono::steady_clock::now());
         if (left.count() <= 0) {
             result.timedOut = true;
-            ::kill(-pid, SIGKILL);
-            ::kill(pid, SIGKILL);
+            ::kill(-s.pid, SIGKILL);
+            ::kill(s.pid, SIGKILL);
             break;
         }
         pollfd pfd[2];
@@ -202,14 +220,21 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
     }
     closeFd(fds[0]);
     closeFd(fds[1]);
+    s.out = -1;
+    s.err = -1;
+}
 
+// Waits for the child and records how it ended.
+void reap(int pid, ProcessResult& result) {
     int status = 0;
-    while (::waitpid(pid, &status, 0) < 0) {
+    rusage usage{};
+    while (::wait4(pid, &status, 0, &usage) < 0) {
         if (errno != EINTR) {
             result.exitCode = -1;
-            return result;
+            return;
         }
     }
+    result.maxResidentKiB = usage.ru_maxrss; // kB on Linux
     if (WIFEXITED(status)) {
         result.exitCode = WEXITSTATUS(status);
         if (result.exitCode == 127 && result.err.find("runProcess: exec failed") != std::string::npos) {
@@ -219,7 +244,74 @@ ProcessResult runProcess(const std::string& program, const std::vector<std::stri
         result.signal = WTERMSIG(status);
         result.exitCode = -1;
     }
+}
+
+std::chrono::steady_clock::time_point deadlineOf(const ProcessOptions& options) {
+    return std::chrono::steady_clock::now() +
+           std::chrono::milliseconds(static_cast<long long>(options.timeoutSeconds * 1000.0));
+}
+
+} // namespace
+
+ProcessResult runProcess(const std::string& program, const std::vector<std::string>& args,
+                         const ProcessOptions& options) {
+    ProcessResult result;
+    const auto deadline = deadlineOf(options);
+    Spawned s = spawn(program, args, options, result);
+    if (s.pid < 0) {
+        return result;
+    }
+    collect(s, options, deadline, result);
+    reap(s.pid, result);
     return result;
+}
+
+ChildProcess::ChildProcess(const std::string& program, const std::vector<std::string>& args,
+                           const ProcessOptions& options) {
+    const auto deadline = deadlineOf(options);
+    Spawned s = spawn(program, args, options, result_);
+    pid_ = s.pid;
+    if (pid_ >= 0) {
+        collector_ =
+            std::thread([this, s, options, deadline]() mutable { collect(s, options, deadline, result_); });
+    }
+}
+
+ChildProcess::~ChildProcess() {
+    if (pid_ >= 0 && !reaped_) {
+        kill(SIGKILL);
+        wait();
+    }
+}
+
+void ChildProcess::kill(int signal) const {
+    if (pid_ >= 0 && !reaped_) {
+        ::kill(-pid_, signal);
+        ::kill(pid_, signal);
+    }
+}
+
+ProcessResult ChildProcess::wait() {
+    if (collector_.joinable()) {
+        collector_.join();
+    }
+    if (pid_ >= 0 && !reaped_) {
+        reap(pid_, result_);
+        reaped_ = true;
+    }
+    return result_;
+}
+
+std::optional<long long> procStatusKiB(int pid, const std::string& field) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+    std::string line;
+    const std::string key = field + ":";
+    while (std::getline(in, line)) {
+        if (line.compare(0, key.size(), key) == 0) {
+            return std::stoll(line.substr(key.size())); // "VmRSS:\t  123456 kB"
+        }
+    }
+    return std::nullopt;
 }
 
 } // namespace ppfx::test

@@ -2,18 +2,21 @@
 // status. Used by the end-to-end tests of the ppfx command.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace ppfx::test {
 
 struct ProcessResult {
-    int exitCode = -1;        // the child's exit status; -1 when it did not exit normally
-    int signal = 0;           // the signal that ended it, 0 when it exited
-    bool timedOut = false;    // killed after the timeout
-    bool startFailed = false; // fork or exec failed (exitCode is then 127)
-    std::string out;          // everything it wrote to stdout
-    std::string err;          // everything it wrote to stderr
+    int exitCode = -1;            // the child's exit status; -1 when it did not exit normally
+    int signal = 0;               // the signal that ended it, 0 when it exited
+    bool timedOut = false;        // killed after the timeout
+    bool startFailed = false;     // fork or exec failed (exitCode is then 127)
+    long long maxResidentKiB = 0; // its peak resident memory (ru_maxrss of wait4), 0 when unknown
+    std::string out;              // everything it wrote to stdout
+    std::string err;              // everything it wrote to stderr
 };
 
 struct ProcessOptions {
@@ -31,6 +34,35 @@ struct ProcessOptions {
 // reported in the result.
 ProcessResult runProcess(const std::string& program, const std::vector<std::string>& args,
                          const ProcessOptions& options = {});
+
+// A child that runs while the caller watches it (samples its memory, waits for its files, kills it). Its
+// output is collected on a thread from the start, so a chatty child never blocks on a full pipe meanwhile.
+// The timeout of options counts from the start; the destructor kills and reaps a child still running.
+class ChildProcess {
+public:
+    ChildProcess(const std::string& program, const std::vector<std::string>& args,
+                 const ProcessOptions& options = {});
+    ChildProcess(const ChildProcess&) = delete;
+    ChildProcess& operator=(const ChildProcess&) = delete;
+    ~ChildProcess();
+
+    // -1 when it did not start (wait() then says why).
+    [[nodiscard]] int pid() const { return pid_; }
+    // Sends signal to the child and what it started, unless it has been waited for (its PID may be reused).
+    void kill(int signal) const;
+    // Waits for the exit and returns what it wrote; the second call returns the same result.
+    ProcessResult wait();
+
+private:
+    int pid_ = -1;
+    bool reaped_ = false;
+    ProcessResult result_;
+    std::thread collector_;
+};
+
+// A number of kB from the child's /proc/PID/status, e.g. "VmRSS" (resident now) or "VmHWM" (the peak);
+// nullopt once the process has exited (a zombie has no memory lines) or where /proc is missing.
+std::optional<long long> procStatusKiB(int pid, const std::string& field);
 
 // A shell-like rendering of a command line, for failure messages.
 std::string commandLine(const std::string& program, const std::vector<std::string>& args);
