@@ -379,6 +379,12 @@ std::optional<Image> ExrCodec::read(const InputFile& in, Diagnostics& diags,
         if (!img) {
             return std::nullopt;
         }
+        // With a subsampled channel whose window starts off its sampling grid, replicateSubsampled copies the
+        // first row or column from itself, which nothing wrote: zeros there, not whatever the memory held.
+        if (std::any_of(sel.ordered.begin(), sel.ordered.begin() + img->channels,
+                        [](const FileChannel& c) { return c.xSampling != 1 || c.ySampling != 1; })) {
+            std::fill(img->pixels.begin(), img->pixels.end(), std::byte{0});
+        }
         const std::size_t bpc = bytesPerChannel(img->type);
         const std::size_t ps = bpc * img->channels;
         Imf::FrameBuffer frame;

@@ -105,6 +105,12 @@ void Image::store(int x, int y, int c, float v) {
 }
 
 Image Image::allocate(int width, int height, int channels, PixelType type, Encoding encoding) {
+    Image img = allocateForOverwrite(width, height, channels, type, encoding);
+    std::fill(img.pixels.begin(), img.pixels.end(), std::byte{0});
+    return img;
+}
+
+Image Image::allocateForOverwrite(int width, int height, int channels, PixelType type, Encoding encoding) {
     Image img;
     // Negative sizes would wrap in the size_t arithmetic of byteSize(); an empty image is the safe reading.
     img.width = std::max(width, 0);

@@ -3,7 +3,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ppfx::image {
@@ -18,6 +20,29 @@ std::size_t bytesPerChannel(PixelType t);
 const char* pixelTypeName(PixelType t); // "uint8", "uint16", "half", "float"
 bool isFloat(PixelType t);
 
+// std::allocator, except that a vector growing by resize() leaves the new bytes as they are instead of
+// writing zeros. Large blocks come straight from the kernel, and a page stays out of resident memory until
+// something writes it: a decoder then costs the memory of the rows it has decoded, so a corrupt header
+// claiming 20000x20000 pixels over a few bytes of data fails without first zero-filling 1.2 GB.
+template <class T>
+struct UninitialisedAllocator : std::allocator<T> {
+    template <class U>
+    struct rebind {
+        using other = UninitialisedAllocator<U>;
+    };
+    UninitialisedAllocator() = default;
+    template <class U>
+    UninitialisedAllocator(const UninitialisedAllocator<U>& /*other*/) noexcept {}
+    template <class U>
+    void construct(U* p) noexcept {
+        ::new (static_cast<void*>(p)) U; // default-initialised: nothing written for std::byte
+    }
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+};
+
 // A tightly packed, interleaved image. Rows are stored top-down (row 0 is the top of the picture), as in
 // files.
 struct Image {
@@ -26,7 +51,7 @@ struct Image {
     int channels = 0; // 1 (Y), 2 (YA), 3 (RGB) or 4 (RGBA)
     PixelType type = PixelType::U8;
     Encoding encoding = Encoding::Srgb;
-    std::vector<std::byte> pixels;
+    std::vector<std::byte, UninitialisedAllocator<std::byte>> pixels;
 
     [[nodiscard]] std::size_t rowBytes() const {
         return static_cast<std::size_t>(width) * channels * bytesPerChannel(type);
@@ -39,7 +64,10 @@ struct Image {
     // Stores a float into a channel: unorm types are rounded to nearest and clamped, floats stored as is.
     void store(int x, int y, int c, float v);
 
+    // Pixels all zero.
     static Image allocate(int width, int height, int channels, PixelType type, Encoding encoding);
+    // Pixels left unwritten, for a caller that writes every byte or discards the image (a decoder).
+    static Image allocateForOverwrite(int width, int height, int channels, PixelType type, Encoding encoding);
 };
 
 // IEEE half <-> float, round to nearest even; overflow goes to +-Inf (callers clamp before, where they must).

@@ -184,8 +184,10 @@ std::optional<Image> allocateForRead(const std::string& path, const ReadLayout& 
     const bool floatType = isFloat(layout.type);
     const Encoding encoding = (floatType != options.invertEncodingGuess) ? Encoding::Linear : Encoding::Srgb;
     try {
-        return Image::allocate(static_cast<int>(layout.width), static_cast<int>(layout.height), keep,
-                               layout.type, encoding);
+        // Not zero-filled: the decoder writes every byte or fails, and until it writes a page that page
+        // costs no memory, so a header that claims far more pixels than its file holds costs little.
+        return Image::allocateForOverwrite(static_cast<int>(layout.width), static_cast<int>(layout.height),
+                                           keep, layout.type, encoding);
     } catch (const std::bad_alloc&) {
         diags.error("PPI001", at(path), "not enough memory to read image '" + path + "' (" + size + ")");
         return std::nullopt;

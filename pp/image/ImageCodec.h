@@ -98,7 +98,8 @@ struct ReadLayout {
 };
 
 // Checks a header (PPI003 for a zero or unaddressable size or no channels), warns about dropped channels
-// (PPI006), and allocates the image with the encoding rule of ReadOptions (PPI001 when memory runs out).
+// (PPI006), and allocates the image with the encoding rule of ReadOptions (PPI001 when memory runs out). The
+// pixels are not zeroed: the codec must write every byte before it returns the image.
 std::optional<Image> allocateForRead(const std::string& path, const ReadLayout& layout,
                                      const ReadOptions& options, Diagnostics& diags);
 
