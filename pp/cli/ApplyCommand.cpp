@@ -201,6 +201,14 @@ int runApply(const ApplyOptions& o, const CommonOptions& common) {
     if (jobs->batch) {
         std::error_code ec;
         outputFolder.emplace(o.output, ec);
+        // A batch killed in a write (kill -9, the OOM killer, a preempted cluster task) leaves its temporary;
+        // the next batch into the folder, usually the resume, clears those whose writer is gone, and only
+        // those: other shards may be writing into the same folder right now.
+        const std::size_t stale = image::removeStaleTemporaries(o.output);
+        if (!o.quiet && stale > 0) {
+            std::cerr << "ppfx: removed " << stale << " temporary file(s) left in " << o.output
+                      << " by a ppfx that no longer runs\n";
+        }
         if (!o.quiet && jobs->skipped > 0) {
             std::cerr << "ppfx: skipped " << jobs->skipped << " input(s) whose output exists\n";
         }

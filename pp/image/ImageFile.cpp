@@ -11,6 +11,10 @@
 #include <atomic>
 #include <cctype>
 #include <cerrno>
+#include <charconv>
+#include <csignal>
+#include <cstdint>
+#include <cstdio>
 #include <fcntl.h>
 #include <filesystem>
 #include <new>
@@ -279,12 +283,60 @@ bool fileSupportsAlpha(const std::string& path) {
 
 namespace {
 
+// Where this process's PIDs mean something: the host and, within it, the PID namespace (containers), as 8 hex
+// digits of a hash. A folder shared by machines over the network, or by containers with PID namespaces of
+// their own, holds temporaries of several scopes, and only those of this scope can be asked whether their
+// writer still runs. Computed once: neither changes while the process runs.
+const std::string& pidScope() {
+    static const std::string scope = [] {
+        char host[256] = {};
+        ::gethostname(host, sizeof host - 1);
+        char ns[64] = {}; // "pid:[4026531836]"; left empty without /proc, the host alone then
+        (void)!::readlink("/proc/self/ns/pid", ns, sizeof ns - 1);
+        std::uint32_t h = 2166136261u; // FNV-1a
+        for (const char* part : {static_cast<const char*>(host), "/", static_cast<const char*>(ns)}) {
+            for (const char* c = part; *c != '\0'; ++c) {
+                h = (h ^ static_cast<unsigned char>(*c)) * 16777619u;
+            }
+        }
+        char text[9];
+        std::snprintf(text, sizeof text, "%08x", h);
+        return std::string(text);
+    }();
+    return scope;
+}
+
+constexpr std::string_view kTempMarker = ".ppfx-tmp-";
+
 fs::path temporaryPath(const fs::path& target) {
     static std::atomic<unsigned> counter{0};
-    // The target's extension stays last so that anything that looks at the name sees the right format.
-    const std::string name = "." + target.filename().string() + ".ppfx-tmp-" + std::to_string(::getpid()) +
-                             "-" + std::to_string(counter.fetch_add(1)) + target.extension().string();
-    return target.parent_path() / name;
+    return temporaryName(target.string(), ::getpid(), counter.fetch_add(1));
+}
+
+// The PID of the writer of a temporary of this scope; nullopt for any other name.
+std::optional<pid_t> temporaryOwner(const std::string& name) {
+    const std::size_t marker = name.rfind(kTempMarker);
+    if (name.empty() || name[0] != '.' || marker == std::string::npos) {
+        return std::nullopt;
+    }
+    const std::string_view rest = std::string_view(name).substr(marker + kTempMarker.size());
+    const std::string& scope = pidScope();
+    if (rest.substr(0, scope.size()) != scope || rest.size() <= scope.size() || rest[scope.size()] != '-') {
+        return std::nullopt;
+    }
+    const char* p = rest.data() + scope.size() + 1;
+    const char* end = rest.data() + rest.size();
+    pid_t pid = 0; // a number beyond pid_t's range is out_of_range, not a wrapped PID
+    unsigned counter = 0;
+    const auto [afterPid, pidError] = std::from_chars(p, end, pid);
+    if (pidError != std::errc() || pid <= 0 || afterPid == end || *afterPid != '-') {
+        return std::nullopt;
+    }
+    const auto [afterCounter, counterError] = std::from_chars(afterPid + 1, end, counter);
+    if (counterError != std::errc() || (afterCounter != end && *afterCounter != '.')) {
+        return std::nullopt;
+    }
+    return pid;
 }
 
 // Removes the temporary on every path out of the write, exceptions included, unless the rename consumed it.
@@ -379,6 +431,43 @@ bool writeImageAtomic(const Image& img, const std::string& path, Diagnostics& di
     }
     temp.release();
     return true;
+}
+
+std::string temporaryName(const std::string& target, long pid, unsigned serial) {
+    const fs::path t(target);
+    // The target's extension stays last so that anything that looks at the name sees the right format.
+    const std::string name = "." + t.filename().string() + std::string(kTempMarker) + pidScope() + "-" +
+                             std::to_string(pid) + "-" + std::to_string(serial) + t.extension().string();
+    return (t.parent_path() / name).string();
+}
+
+std::size_t removeStaleTemporaries(const std::string& folder) {
+    std::vector<fs::path> stale;
+    std::error_code ec;
+    for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::optional<pid_t> pid = temporaryOwner(it->path().filename().string());
+        if (!pid || *pid == ::getpid()) {
+            continue;
+        }
+        // Only ESRCH says the writer is gone; EPERM is a live process of another user. A PID reused since the
+        // writer died keeps its temporary, which is harmless: it never counts as an output.
+        if (::kill(*pid, 0) == 0 || errno != ESRCH) {
+            continue;
+        }
+        std::error_code sc;
+        if (it->symlink_status(sc).type() == fs::file_type::regular) {
+            stale.push_back(it->path());
+        }
+    }
+    std::size_t removed = 0;
+    for (const fs::path& p : stale) {
+        std::error_code rc;
+        // Two batches starting together may both find it; the one that loses the race sees it gone.
+        if (fs::remove(p, rc)) {
+            ++removed;
+        }
+    }
+    return removed;
 }
 
 bool sameFile(const std::string& a, const std::string& b) {

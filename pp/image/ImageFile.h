@@ -63,6 +63,20 @@ bool fileSupportsAlpha(const std::string& path);
 bool writeImageAtomic(const Image& img, const std::string& path, Diagnostics& diags,
                       const WriteOptions& options = {});
 
+// The temporary writeImageAtomic writes target as, in target's folder, when process pid writes it:
+// .NAME.ppfx-tmp-SCOPE-PID-SERIAL.EXT. Hidden, never an output's name (so --skip-existing never takes one
+// for a finished file), and naming its writer, so that a later batch can tell a killed writer's leftover
+// from a file another process is still writing. SCOPE, 8 hex digits, stands for the host and its PID
+// namespace: a PID says something only where it was issued. SERIAL counts the process's writes.
+std::string temporaryName(const std::string& target, long pid, unsigned serial);
+
+// Removes from folder the temporaries writeImageAtomic left when its process was killed in a write (kill -9,
+// the OOM killer): those whose name says they were written on this host, in this PID namespace, by a process
+// that no longer runs. Temporaries of live processes (another shard writing into the same folder) and of
+// other hosts sharing the folder are left alone. Returns how many were removed; failures to remove are
+// ignored, since a temporary never counts as an output.
+std::size_t removeStaleTemporaries(const std::string& folder);
+
 // True when both name the same existing file (hard links and symlinks included), or the same path when output
 // does not exist yet.
 bool sameFile(const std::string& a, const std::string& b);
