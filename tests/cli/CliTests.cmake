@@ -32,7 +32,7 @@ function(ppfx_add_cli_test_executable name labels)
 endfunction()
 
 ppfx_add_cli_test_executable(ppfx_cli_gl_tests "cli;gl" CliGlTests.cpp EffectLibraryCliTests.cpp RenderCliTests.cpp
-  NonFiniteCliTests.cpp AccuracyCliTests.cpp BatchCliTests.cpp GlFaultCliTests.cpp)
+  NonFiniteCliTests.cpp AccuracyCliTests.cpp BatchCliTests.cpp BatchFaultCliTests.cpp GlFaultCliTests.cpp)
 # The render tests write the project's scenes with ppfx-make-scenes.
 target_compile_definitions(ppfx_cli_gl_tests PRIVATE PPFX_MAKE_SCENES="$<TARGET_FILE:ppfx-make-scenes>")
 add_dependencies(ppfx_cli_gl_tests ppfx-make-scenes)
