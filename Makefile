@@ -5,7 +5,7 @@ PRESET_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 JOBS ?= $(shell nproc)
 DEMO_OUT ?= $(BUILD)/demo/sample-seed-example.png
 
-.PHONY: all setup configure build demo test gallery accuracy bench bench-quick fuzz clean format
+.PHONY: all setup configure build demo test test-asan gallery accuracy bench bench-quick fuzz clean format
 
 all: build
 
@@ -29,6 +29,14 @@ demo: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600 -LE bench
 	cd $(BUILD) && ctest -L bench -V --timeout 600
+
+# The whole suite (but the benchmark) under AddressSanitizer and UndefinedBehaviorSanitizer: clang, the
+# asan-ubsan preset of CMakePresets.json, in build-asan/ (docs/robustness.md, "Sanitizers"). A sanitizer report
+# makes the process exit 86, which no ppfx exit code means, so a test that checks exit codes sees it too.
+test-asan: setup
+	cmake --preset asan-ubsan
+	cmake --build build-asan -j $(JOBS)
+	ctest --preset asan-ubsan -j $(JOBS) --timeout 1800 -LE bench
 
 # A short run of every libFuzzer target (tests/fuzz/README.md; clang, ASan, UBSan, in build-fuzz/); FUZZ_SECONDS
 # per target. Not part of make test yet: the fusion analysis's std::regex must first give way to a scanner that

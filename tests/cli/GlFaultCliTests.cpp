@@ -23,8 +23,19 @@ constexpr bool kAddressSanitizer = false;
 constexpr bool kAddressSanitizer = false;
 #endif
 
+std::vector<std::string> applyWithLimit(const fs::path& chain, const fs::path& in, const fs::path& out,
+                                        const std::string& limit) {
+    return {"apply", chain.string(), "-i", in.string(), "-o", out.string(), "--max-gpu-memory", limit};
+}
+
 class GlFaultTest : public ::testing::Test {
 protected:
+    fs::path input(int size) {
+        const fs::path in = dir_ / "in.png";
+        EXPECT_TRUE(writeTestImage(in, size, size, 3, image::PixelType::U8, image::Encoding::Srgb,
+                                   [](int x, int y, int c) { return ((x + y + c) % 4) / 3.0f; }));
+        return in;
+    }
     void SetUp() override {
         dir_ = scratchDir(std::string("glfault-") +
                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
@@ -46,18 +57,9 @@ TEST_F(GlFaultTest, OutOfMemoryOnAllocationIsAClearError) {
               "  <Float Name=\"ScaleY\">1000</Float>\n</Material>\n");
     writeFile(dir_ / "big.pp", "<PostProcess Version=\"1\">\n  <General TextureFormat=\"R32G32B32A32F\" />\n"
                                "  <Pass Material=\"big.mat\" />\n</PostProcess>\n");
-    const fs::path in = dir_ / "in.png";
-    ASSERT_TRUE(writeTestImage(in, 16, 16, 3, image::PixelType::U8, image::Encoding::Srgb,
-                               [](int x, int y, int c) { return ((x + y + c) % 4) / 3.0f; }));
+    const fs::path in = input(16);
     // --max-gpu-memory lifts the budget (PPR014) that would otherwise refuse the plan before any allocation.
-    const std::vector<std::string> args = {"apply",
-                                           (dir_ / "big.pp").string(),
-                                           "-i",
-                                           in.string(),
-                                           "-o",
-                                           (dir_ / "out.png").string(),
-                                           "--max-gpu-memory",
-                                           "1T"};
+    const std::vector<std::string> args = applyWithLimit(dir_ / "big.pp", in, dir_ / "out.png", "1T");
     ProcessOptions o;
     o.addressSpaceBytes = 3000ul << 20;
     o.timeoutSeconds = 120;
@@ -71,36 +73,19 @@ TEST_F(GlFaultTest, OutOfMemoryOnAllocationIsAClearError) {
     EXPECT_EQ(listDir(dir_), (std::vector<std::string>{"big.mat", "big.pp", "in.png"}));
 }
 
-// The same chain without --max-gpu-memory, told a budget of 64 MiB: refused while planning (PPR014), before
+// An RGBA32F chain on a 1024x1024 input told a budget of 8 MiB: refused while planning (PPR014), before
 // the driver is asked for anything.
 TEST_F(GlFaultTest, TheMemoryBudgetRefusesBeforeAllocating) {
-    const fs::path in = dir_ / "in.png";
-    ASSERT_TRUE(writeTestImage(in, 1024, 1024, 3, image::PixelType::U8, image::Encoding::Srgb,
-                               [](int x, int y, int c) { return ((x + y + c) % 4) / 3.0f; }));
+    const fs::path in = input(1024);
     writeChain(dir_ / "f.pp", "R32G32B32A32F", {"PostProcess/ColorInverse.mat"});
-    const std::vector<std::string> args = {"apply",
-                                           (dir_ / "f.pp").string(),
-                                           "-i",
-                                           in.string(),
-                                           "-o",
-                                           (dir_ / "out.exr").string(),
-                                           "--max-gpu-memory",
-                                           "8M"};
+    const std::vector<std::string> args = applyWithLimit(dir_ / "f.pp", in, dir_ / "out.exr", "8M");
     const ProcessResult r = runPpfx(args);
     EXPECT_EQ(r.exitCode, 1) << describe(args, r);
     EXPECT_NE(r.err.find("error[PPR014]"), std::string::npos) << describe(args, r);
     EXPECT_NE(r.err.find("above the limit of 8 MiB"), std::string::npos) << describe(args, r);
     EXPECT_FALSE(fs::exists(dir_ / "out.exr"));
     // With room, the same command works: the limit, not the chain, refused it.
-    const std::vector<std::string> roomy = {"apply",
-                                            (dir_ / "f.pp").string(),
-                                            "-i",
-                                            in.string(),
-                                            "-o",
-                                            (dir_ / "out.exr").string(),
-                                            "--max-gpu-memory",
-                                            "1G",
-                                            "-q"};
+    const std::vector<std::string> roomy = applyWithLimit(dir_ / "f.pp", in, dir_ / "out.exr", "1G");
     const ProcessResult ok = runPpfx(roomy);
     EXPECT_EQ(ok.exitCode, 0) << describe(roomy, ok);
     EXPECT_TRUE(fs::exists(dir_ / "out.exr"));
