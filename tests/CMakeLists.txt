@@ -3,9 +3,10 @@ include(GoogleTest)
 
 # One GoogleTest executable per layer; every TEST becomes a CTest test carrying the layer's labels.
 function(ppfx_test_executable name labels)
-  add_executable(${name} ${ARGN} ${CMAKE_CURRENT_SOURCE_DIR}/support/TestSupport.cpp)
+  add_executable(${name} ${ARGN} ${CMAKE_CURRENT_SOURCE_DIR}/support/TestSupport.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/support/TestMain.cpp)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-  target_link_libraries(${name} PRIVATE ppfx_core ppfx_effects ppfx_deferred ppfx_testscenes GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ppfx_core ppfx_effects ppfx_deferred ppfx_testscenes GTest::gtest)
   target_compile_definitions(${name} PRIVATE
     PPFX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     PPFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

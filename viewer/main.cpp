@@ -1,4 +1,5 @@
 // ppfx-view IMAGE CHAIN.pp [CHAIN.pp ...]: the viewer (docs/viewer.md).
+#include "base/LeakCheck.h"
 #include "viewer/Viewer.h"
 
 #include <CLI/CLI.hpp>
@@ -40,5 +41,7 @@ int main(int argc, char** argv) {
             return 1;
         }
     }
-    return ppfx::viewer::runViewer(o);
+    const int rc = ppfx::viewer::runViewer(o);
+    ppfx::checkLeaksBeforeExit();
+    return rc;
 }

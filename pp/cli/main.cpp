@@ -1,4 +1,5 @@
 // ppfx: apply post-process chains to image files, check and explain chains.
+#include "base/LeakCheck.h"
 #include "cli/Commands.h"
 
 #include <iostream>
@@ -21,7 +22,9 @@ int main(int argc, char** argv) {
     }
     for (const ppfx::cli::Command& c : commands) {
         if (c.app->parsed()) {
-            return c.run();
+            const int rc = c.run();
+            ppfx::checkLeaksBeforeExit();
+            return rc;
         }
     }
     return ppfx::cli::kExitUsage;

@@ -6,13 +6,14 @@ set(PPFX_CLI_TEST_DIR ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 set(PPFX_CLI_COMMON_SOURCES
   ${PPFX_CLI_TEST_DIR}/RunProcess.cpp
   ${PPFX_CLI_TEST_DIR}/CliSupport.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/support/TestSupport.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/TestSupport.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/TestMain.cpp)
 
 function(ppfx_add_cli_test_executable name labels)
   list(TRANSFORM ARGN PREPEND ${PPFX_CLI_TEST_DIR}/)
   add_executable(${name} ${ARGN} ${PPFX_CLI_COMMON_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${PPFX_CLI_TEST_DIR})
-  target_link_libraries(${name} PRIVATE ppfx_core nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ppfx_core nlohmann_json::nlohmann_json GTest::gtest)
   target_compile_definitions(${name} PRIVATE
     PPFX_BINARY="$<TARGET_FILE:ppfx>"
     PPFX_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
