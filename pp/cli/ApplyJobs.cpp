@@ -33,8 +33,9 @@ bool readInputList(const std::string& path, std::vector<std::string>& out, Diagn
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) { // a FIFO would block, a folder reads as empty
         diags.error("PPR013", SourceLocation{path, 0, 0},
-                    std::filesystem::exists(path, ec) ? "the input list is not a regular file"
-                                                      : "the input list does not exist");
+                    std::filesystem::exists(path, ec)
+                        ? "cannot read the input list: not a regular file (a folder, a pipe or a device)"
+                        : "cannot read the input list: no such file");
         return false;
     }
     std::ifstream in(path);

@@ -285,9 +285,12 @@ TEST_F(BatchFaultTest, AThousandFilesWithFiftyCorruptWriteEveryGoodOneAndNameEve
     // Exactly one error per bad input: none for a good one, none twice.
     EXPECT_EQ(count(r.err, ": error["), 50u) << what;
     // The headers that claim 20000x20000 pixels cost the rows their few bytes decode to, not 1.2 GB each.
+    // AddressSanitizer's shadow and quarantine add some 300 MB of their own: half the claim is still far
+    // below what one zero-filled claim would take.
     constexpr long long kClaimedKiB = 20000LL * 20000 * 3 / 1024;
     EXPECT_GT(r.maxResidentKiB, 0);
-    EXPECT_LT(r.maxResidentKiB, kClaimedKiB / 4) << "peak resident memory in kB";
+    EXPECT_LT(r.maxResidentKiB, kAddressSanitizer ? kClaimedKiB / 2 : kClaimedKiB / 4)
+        << "peak resident memory in kB";
 
     std::vector<std::string> expected;
     for (const fs::path& p : good) {
@@ -326,6 +329,10 @@ TEST_F(BatchFaultTest, AThousandFilesWithFiftyCorruptWriteEveryGoodOneAndNameEve
 // buffers are all in use; from there to the end the resident size must stay within a bound much smaller than
 // what keeping one decoded image per file would add.
 TEST_F(BatchFaultTest, ResidentMemoryStaysFlatOverALongBatch) {
+    if (kAddressSanitizer) {
+        GTEST_SKIP()
+            << "under AddressSanitizer the quarantine of freed memory grows the resident set by design";
+    }
     const auto started = Clock::now();
     constexpr int kImages = 240;
     std::vector<fs::path> distinct;

@@ -11,18 +11,6 @@ namespace fs = std::filesystem;
 using namespace ppfx;
 using namespace ppfx::test;
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-
 std::vector<std::string> applyWithLimit(const fs::path& chain, const fs::path& in, const fs::path& out,
                                         const std::string& limit) {
     return {"apply", chain.string(), "-i", in.string(), "-o", out.string(), "--max-gpu-memory", limit};
