@@ -1,5 +1,6 @@
 #include "viewer/Viewer.h"
 
+#include "base/LeakCheck.h"
 #include "classes/Builtins.h"
 #include "effects/DeferredClasses.h"
 #include "format/ParameterParser.h"
@@ -873,6 +874,10 @@ int Viewer::run() {
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
+    // Everything of ours is gone now: the leak check runs here, before the window system's teardown. Mesa's
+    // GLX driver leaks 112 bytes in glfwTerminate and unloads itself, which leaves nothing to name in a report
+    // or in a suppression (docs/robustness.md, "Sanitizers").
+    ppfx::checkLeaksBeforeExit();
     glfwDestroyWindow(window_);
     glfwTerminate();
     return rc;
