@@ -1,8 +1,7 @@
 // Under LeakSanitizer (the asan-ubsan preset), checks for leaks at the end of main instead of in the exit
-// handlers. At exit Mesa's driver threads are being joined and torn down while LeakSanitizer stops the world
-// to scan their stacks, and now and then its tracer crashed there ("Tracer caught signal 11") after every test
-// had passed. At the end of main those threads are idle, and the scan is the same: a leak found still fails
-// the process. Outside the sanitizer build this does nothing.
+// handlers, where Mesa's driver threads are being joined and torn down while LeakSanitizer stops the world to
+// scan their stacks (docs/robustness.md, "Sanitizers"). The scan is the same: a leak found still fails the
+// process. Outside the sanitizer build this does nothing.
 #pragma once
 
 #if defined(__has_feature)
