@@ -1,34 +1,121 @@
 #include "shader/PassFusion.h"
 
 #include "base/SourceText.h"
+#include "shader/GlslScanner.h"
 
 #include <algorithm>
 #include <cctype>
-#include <regex>
+#include <functional>
 #include <set>
 #include <sstream>
+#include <unordered_set>
 
 namespace ppfx::shader {
 
 namespace {
 
-bool isIdentChar(char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+constexpr std::string_view kPrecisions[] = {"highp", "mediump", "lowp"};
+constexpr std::string_view kInterpolations[] = {"flat", "smooth", "noperspective", "centroid"};
+constexpr std::string_view kContractInputs[] = {"vTexCoord", "vSourcePixel", "vScenePixel"};
+
+// "layout ( ... )" (up to the first ')', as the expression "layout\s*\([^)]*\)\s*" had it) if the word here
+// is layout, then rest. Every "layout(" before the same ')' continues from there: once that continuation
+// failed, it is not tried again, so that many of them before one ')' cost one try (the linear bound of
+// GlslScanner.h).
+class OptionalLayoutThen {
+public:
+    explicit OptionalLayoutThen(std::function<bool(GlslScanner&)> rest) : rest_(std::move(rest)) {}
+    bool operator()(GlslScanner& s) {
+        if (!s.word("layout")) {
+            return rest_(s);
+        }
+        s.skipBlanks();
+        if (!s.punct('(') || !s.past(')')) {
+            return false;
+        }
+        const std::size_t close = s.pos();
+        if (close == failedAfter_) {
+            return false;
+        }
+        s.skipBlanks();
+        if (!rest_(s)) {
+            failedAfter_ = close;
+            return false;
+        }
+        return true;
+    }
+
+private:
+    std::function<bool(GlslScanner&)> rest_;
+    std::size_t failedAfter_ = std::string_view::npos;
+};
+
+// (?:(?:highp|mediump|lowp)\s+)?: a precision qualifier and its blanks, or nothing.
+void skipPrecision(GlslScanner& s) {
+    const std::size_t at = s.pos();
+    if (!(s.wordOf(kPrecisions) && s.blanks())) {
+        s.seek(at);
+    }
+}
+
+// The declarations of the contract's inputs, which the fused program declares once:
+// [layout(...)] [flat|smooth|noperspective|centroid ...] in [precision] TYPE
+// vTexCoord|vSourcePixel|vScenePixel;
+GlslPattern contractInputDeclaration() {
+    auto afterQualifiers = [failedAt = std::string_view::npos](GlslScanner& s) mutable {
+        s.skipWordsWithBlanks(kInterpolations);
+        const std::size_t at = s.pos();
+        if (at == failedAt) {
+            return false; // the starts inside one run of qualifiers all arrive here
+        }
+        if (!(s.word("in") && s.blanks())) {
+            failedAt = at;
+            return false;
+        }
+        const std::size_t afterIn = s.pos();
+        auto typeAndName = [&s] {
+            return !s.anyWord().empty() && s.blanks() && s.wordOf(kContractInputs) &&
+                   (s.skipBlanks(), s.punct(';'));
+        };
+        // The precision is optional: "in highp vTexCoord;" has it as its type (the expression backtracked).
+        const bool withPrecision = s.wordOf(kPrecisions) && s.blanks() && typeAndName();
+        if (withPrecision) {
+            return true;
+        }
+        s.seek(afterIn);
+        if (!typeAndName()) {
+            failedAt = at;
+            return false;
+        }
+        return true;
+    };
+    return OptionalLayoutThen(afterQualifiers);
+}
+
+// A pass's own output declaration: [layout(...)] out [precision] vec4 name;
+GlslPattern outputDeclaration(const std::string& name) {
+    return OptionalLayoutThen([name](GlslScanner& s) {
+        if (!(s.word("out") && s.blanks())) {
+            return false;
+        }
+        skipPrecision(s);
+        return s.word("vec4") && s.blanks() && s.word(name) && (s.skipBlanks(), s.punct(';'));
+    });
 }
 
 // The identifiers of a piece of text, in order.
 std::vector<std::string> identifiers(const std::string& s) {
     std::vector<std::string> out;
     for (std::size_t i = 0; i < s.size();) {
-        if (isIdentChar(s[i]) && std::isdigit(static_cast<unsigned char>(s[i])) == 0) {
+        if (isWordChar(s[i]) && std::isdigit(static_cast<unsigned char>(s[i])) == 0) {
             std::size_t e = i;
-            while (e < s.size() && isIdentChar(s[e])) {
+            while (e < s.size() && isWordChar(s[e])) {
                 ++e;
             }
             out.push_back(s.substr(i, e - i));
             i = e;
-        } else if (isIdentChar(s[i])) {
-            while (i < s.size() && isIdentChar(s[i])) {
+        } else if (isWordChar(s[i])) {
+            while (i < s.size() && isWordChar(s[i])) {
                 ++i; // a number (and its suffix)
             }
         } else {
@@ -89,8 +176,8 @@ std::string withoutLayout(const std::string& decl) {
     std::string out;
     std::size_t i = 0;
     while (i < decl.size()) {
-        const bool word = decl.compare(i, 6, "layout") == 0 && (i == 0 || !isIdentChar(decl[i - 1])) &&
-                          (i + 6 >= decl.size() || !isIdentChar(decl[i + 6]));
+        const bool word = decl.compare(i, 6, "layout") == 0 && (i == 0 || !isWordChar(decl[i - 1])) &&
+                          (i + 6 >= decl.size() || !isWordChar(decl[i + 6]));
         if (word) {
             std::size_t j = i + 6;
             while (j < decl.size() && std::isspace(static_cast<unsigned char>(decl[j])) != 0) {
@@ -117,7 +204,8 @@ std::string withoutLayout(const std::string& decl) {
 }
 
 // The names one file-scope declaration (text up to its ';' or '{') introduces.
-void declarationNames(std::string decl, bool opensBrace, std::vector<std::string>& names) {
+void declarationNames(std::string decl, bool opensBrace, std::vector<std::string>& names,
+                      std::unordered_set<std::string>& seen) {
     // layout(...) qualifiers carry parentheses that are not a function's. Removed by hand: a regex would
     // recurse once per character of a long unclosed "layout(" (a stack overflow the fuzzer found).
     decl = withoutLayout(decl);
@@ -126,8 +214,7 @@ void declarationNames(std::string decl, bool opensBrace, std::vector<std::string
         return;
     }
     auto add = [&](const std::string& n) {
-        if (!n.empty() && nonNames().count(n) == 0 &&
-            std::find(names.begin(), names.end(), n) == names.end()) {
+        if (!n.empty() && nonNames().count(n) == 0 && seen.insert(n).second) {
             names.push_back(n);
         }
     };
@@ -163,16 +250,10 @@ void declarationNames(std::string decl, bool opensBrace, std::vector<std::string
     }
 }
 
-bool hasWord(const std::string& s, const std::string& word) {
-    const std::regex re("\\b" + word + "\\b");
-    return std::regex_search(s, re);
-}
-
 } // namespace
 
 std::string stripComments(const std::string& text) {
-    // Comments become one space (so tokens stay apart) and their newlines (so lines stay where they were);
-    // nothing longer: std::regex recurses once per character of a whitespace run.
+    // Comments become one space (so tokens stay apart) and their newlines (so lines stay where they were).
     std::string out;
     out.reserve(text.size());
     for (std::size_t i = 0; i < text.size(); ++i) {
@@ -203,6 +284,7 @@ std::string stripComments(const std::string& text) {
 
 std::vector<std::string> fileScopeNames(const std::string& plain) {
     std::vector<std::string> names;
+    std::unordered_set<std::string> seen; // names, for a linear time on many declarations
     std::string chunk;
     int depth = 0;
     bool lineStart = true;
@@ -225,7 +307,7 @@ std::vector<std::string> fileScopeNames(const std::string& plain) {
         }
         if (c == '{') {
             if (depth == 0) {
-                declarationNames(chunk, true, names);
+                declarationNames(chunk, true, names, seen);
                 chunk.clear();
             }
             ++depth;
@@ -239,7 +321,7 @@ std::vector<std::string> fileScopeNames(const std::string& plain) {
             continue;
         }
         if (c == ';') {
-            declarationNames(chunk, false, names);
+            declarationNames(chunk, false, names, seen);
             chunk.clear();
             continue;
         }
@@ -251,27 +333,25 @@ std::vector<std::string> fileScopeNames(const std::string& plain) {
 int replacePixelReads(std::string& plain, const std::string& value) {
     // The reads of SourceColor at this fragment's own pixel. texture() at vTexCoord is one only when the
     // source has the target's size; the planner fuses only such passes (no scale).
-    static const std::regex reads[] = {
-        std::regex(R"(\btexture\s*\(\s*SourceColor\s*,\s*vTexCoord\s*\))"),
-        std::regex(R"(\bppfx_texelAtPixel\s*\(\s*SourceColor\s*,\s*vTexCoord\s*,\s*TargetDimension\s*\))"),
-        std::regex(
-            R"(\btexelFetch\s*\(\s*SourceColor\s*,\s*ivec2\s*\(\s*gl_FragCoord\s*\.\s*xy\s*\)\s*,\s*0\s*\))"),
+    static const GlslPattern reads[] = {
+        [](GlslScanner& s) {
+            return s.tokens({"texture", "(", "SourceColor", ",", "vTexCoord", ")"});
+        },
+        [](GlslScanner& s) {
+            return s.tokens(
+                {"ppfx_texelAtPixel", "(", "SourceColor", ",", "vTexCoord", ",", "TargetDimension", ")"});
+        },
+        [](GlslScanner& s) {
+            return s.tokens({"texelFetch", "(", "SourceColor", ",", "ivec2", "(", "gl_FragCoord", ".", "xy",
+                             ")", ",", "0", ")"});
+        },
     };
     int count = 0;
-    for (const std::regex& re : reads) {
-        std::string out;
-        std::size_t last = 0;
-        for (std::sregex_iterator it(plain.begin(), plain.end(), re), e; it != e; ++it) {
-            out += plain.substr(last, static_cast<std::size_t>(it->position()) - last);
-            out += value;
+    for (const GlslPattern& read : reads) {
+        count += replaceMatches(plain, read, [&](std::string_view m) {
             // Keep the line count: a read written over several lines leaves its newlines behind.
-            const std::string m = it->str();
-            out += std::string(static_cast<std::size_t>(std::count(m.begin(), m.end(), '\n')), '\n');
-            last = static_cast<std::size_t>(it->position() + it->length());
-            ++count;
-        }
-        out += plain.substr(last);
-        plain = std::move(out);
+            return value + std::string(static_cast<std::size_t>(std::count(m.begin(), m.end(), '\n')), '\n');
+        });
     }
     return count;
 }
@@ -280,9 +360,9 @@ FusionTraits analyseFusion(const std::string& text) {
     FusionTraits t;
     const std::string lines = stripComments(text);
     t.globals = fileScopeNames(lines);
-    // The regular expressions below recurse once per character of a whitespace run they match: they see the
-    // text with every run made one space, and a shader with a run longer than any real one is not fused (the
-    // builder works on the text with its lines).
+    // The scans below see the text with every blank run made one space. A shader with a run longer than any
+    // real one is not fused: a limit from when they were regular expressions, which recursed once per
+    // character of a run; kept so that what ppfx explain reports does not change.
     std::size_t run = 0;
     std::size_t longest = 0;
     std::string plain;
@@ -314,9 +394,18 @@ FusionTraits analyseFusion(const std::string& text) {
     }
     std::string rest = plain;
     replacePixelReads(rest, "ppfx_fusedSource");
-    static const std::regex declaration(
-        R"(\buniform\s+(?:(?:highp|mediump|lowp)\s+)?sampler2D\s+SourceColor\s*;)");
-    rest = std::regex_replace(rest, declaration, " ");
+    // Its declaration, "uniform [precision] sampler2D SourceColor;", is not a use.
+    replaceMatches(
+        rest,
+        [](GlslScanner& s) {
+            if (!(s.word("uniform") && s.blanks())) {
+                return false;
+            }
+            skipPrecision(s);
+            return s.word("sampler2D") && s.blanks() && s.word("SourceColor") &&
+                   (s.skipBlanks(), s.punct(';'));
+        },
+        [](std::string_view) { return std::string(" "); });
     if (hasWord(rest, "SourceColor")) {
         t.reason = "it samples SourceColor away from its own pixel";
         return t;
@@ -366,19 +455,14 @@ std::optional<ShaderSource> buildFusedShader(const std::vector<FusionStage>& sta
         if (k > 0) {
             replacePixelReads(plain, "ppfx_fusedSource");
         }
-        static const std::regex inputs(
-            R"(\b(?:layout\s*\([^)]*\)\s*)?(?:(?:flat|smooth|noperspective|centroid)\s+)*in\s+)"
-            R"((?:(?:highp|mediump|lowp)\s+)?\w+\s+(?:vTexCoord|vSourcePixel|vScenePixel)\s*;)");
-        plain = std::regex_replace(plain, inputs, " ");
+        replaceMatches(plain, contractInputDeclaration(), [](std::string_view) { return std::string(" "); });
         const std::string prefix = fusedPrefix(k);
         // A pass that declares its own output keeps it as a plain global of its own (renamed with its other
         // names); the generated main reads it there.
         const std::vector<std::string> own = vec4Outputs(plain);
         if (!own.empty()) {
-            const std::regex decl(
-                R"(\b(?:layout\s*\([^)]*\)\s*)?out\s+(?:(?:highp|mediump|lowp)\s+)?vec4\s+)" + own.front() +
-                R"(\s*;)");
-            plain = std::regex_replace(plain, decl, "vec4 " + own.front() + ";");
+            replaceMatches(plain, outputDeclaration(own.front()),
+                           [&](std::string_view) { return "vec4 " + own.front() + ";"; });
             ownOutputs[k] = prefix + own.front();
         }
         std::ostringstream open;

@@ -1,10 +1,11 @@
 #include "shader/ShaderSource.h"
 
 #include "base/SourceText.h"
+#include "shader/GlslScanner.h"
 
 #include <algorithm>
-#include <regex>
 #include <sstream>
+#include <unordered_set>
 
 namespace ppfx::shader {
 
@@ -157,7 +158,7 @@ private:
 } // namespace
 
 std::vector<std::string> vec4Outputs(const std::string& code) {
-    // Comments out, then the declarations at brace depth 0: "[layout(...)] out [precision] vec4 NAME;".
+    // Comments out, then the declarations at brace depth 0: "[layout(...)] out [qualifiers] vec4 NAME;".
     std::string plain;
     plain.reserve(code.size());
     for (std::size_t i = 0; i < code.size(); ++i) {
@@ -175,32 +176,38 @@ std::vector<std::string> vec4Outputs(const std::string& code) {
             plain += ' ';
             continue;
         }
-        // A whitespace run becomes one space: std::regex recurses once per character it matches with \s+, and
-        // a long run (tens of kilobytes, which the fuzzer tried) overflowed the stack.
-        const bool space = std::isspace(static_cast<unsigned char>(code[i])) != 0;
-        if (!(space && !plain.empty() && plain.back() == ' ')) {
-            plain += space ? ' ' : code[i];
-        }
+        plain += code[i];
     }
+    static constexpr std::string_view qualifiers[] = {"highp", "mediump", "lowp", "flat", "smooth"};
+    std::string_view name;
+    const GlslPattern decl = [&name](GlslScanner& s) {
+        if (!(s.word("out") && s.blanks())) {
+            return false;
+        }
+        s.skipWordsWithBlanks(qualifiers);
+        if (!(s.word("vec4") && s.blanks())) {
+            return false;
+        }
+        name = s.identifier();
+        return !name.empty() && (s.skipBlanks(), s.punct(';'));
+    };
     std::vector<std::string> names;
-    static const std::regex decl(
-        R"(\bout\s+(?:(?:highp|mediump|lowp|flat|smooth)\s+)*vec4\s+([A-Za-z_]\w*)\s*;)");
+    std::unordered_set<std::string_view> seen;
+    const std::string_view text(plain);
     int depth = 0;
     std::size_t from = 0;
-    for (std::size_t i = 0; i <= plain.size(); ++i) {
-        const bool end = i == plain.size();
-        if (end || plain[i] == '{' || plain[i] == '}') {
+    for (std::size_t i = 0; i <= text.size(); ++i) {
+        const bool end = i == text.size();
+        if (end || text[i] == '{' || text[i] == '}') {
             if (depth == 0) {
-                const std::string part = plain.substr(from, i - from);
-                for (std::sregex_iterator it(part.begin(), part.end(), decl), e; it != e; ++it) {
-                    const std::string n = (*it)[1].str();
-                    if (std::find(names.begin(), names.end(), n) == names.end()) {
-                        names.push_back(n);
+                forEachMatch(text.substr(from, i - from), decl, [&](std::size_t, std::size_t) {
+                    if (seen.insert(name).second) {
+                        names.emplace_back(name);
                     }
-                }
+                });
             }
             if (!end) {
-                depth += plain[i] == '{' ? 1 : -1;
+                depth += text[i] == '{' ? 1 : -1;
                 from = i + 1;
             }
         }

@@ -1,6 +1,6 @@
 // libFuzzer target: the shader preprocessor (includes, #version, the output epilogue) and the text analysis
 // of pass fusion (comments, file-scope names, per-pixel reads) on arbitrary bytes (tests/fuzz/README.md). The
-// analysis uses std::regex, which recurses per character: long inputs must not overflow the stack.
+// scans are shader/GlslScanner.h's: long inputs must neither overflow the stack nor take quadratic time.
 #include "base/Diagnostic.h"
 #include "format/SearchPaths.h"
 #include "shader/PassFusion.h"
