@@ -1,6 +1,7 @@
 #include "gpu/Program.h"
 
-#include <regex>
+#include "gpu/DriverLogLine.h"
+
 #include <sstream>
 #include <vector>
 
@@ -109,8 +110,6 @@ const char* glslTypeName(GLenum t) {
 
 void mapShaderLog(const std::string& log, const shader::ShaderSource& source, std::string_view code,
                   Severity defaultSeverity, Diagnostics& diags) {
-    static const std::regex mesa(R"(^\s*(\d+):(\d+)\((\d+)\):\s*(error|warning|info)[^:]*:\s*(.*)$)");
-    static const std::regex nvidia(R"(^\s*(\d+)\((\d+)\)\s*:\s*(error|warning)\s*(\S*)\s*:?\s*(.*)$)");
     std::istringstream in(log);
     std::string line;
     Diagnostic* last = nullptr;
@@ -123,19 +122,8 @@ void mapShaderLog(const std::string& log, const shader::ShaderSource& source, st
         if (line.empty()) {
             continue;
         }
-        std::smatch m;
-        SourceLocation loc;
-        Severity sev = defaultSeverity;
-        std::string message;
-        if (std::regex_match(line, m, mesa)) {
-            loc = {fileOf(std::stoi(m[1])), std::stoi(m[2]), std::stoi(m[3])};
-            sev = m[4] == "error" ? Severity::Error : Severity::Warning;
-            message = m[5];
-        } else if (std::regex_match(line, m, nvidia)) {
-            loc = {fileOf(std::stoi(m[1])), std::stoi(m[2]), 0};
-            sev = m[3] == "error" ? Severity::Error : Severity::Warning;
-            message = m[5];
-        } else {
+        const std::optional<DriverLogLine> parsed = DriverLogLine::parse(line);
+        if (!parsed) {
             if (last != nullptr) {
                 last->notes.push_back(Diagnostic{Severity::Note, "", {}, line, {}});
             } else {
@@ -143,6 +131,9 @@ void mapShaderLog(const std::string& log, const shader::ShaderSource& source, st
             }
             continue;
         }
+        const SourceLocation loc{fileOf(parsed->sourceString), parsed->line, parsed->column};
+        const Severity sev = parsed->error ? Severity::Error : Severity::Warning;
+        const std::string& message = parsed->message;
         // A warning-level line in a failed compile stays a warning; the failure itself is an error below it.
         std::string_view c = sev == Severity::Error ? code : std::string_view("PPS005");
         last = &diags.report(sev, c, loc, message);
