@@ -229,17 +229,34 @@ bool readWholeFile(const std::string& path, std::vector<unsigned char>& bytes, D
     return ok;
 }
 
-} // namespace
-
-std::optional<Image> readImage(const std::string& path, Diagnostics& diags, const ReadOptions& options) {
-    const FileFormat* byExtension = formatOf(path);
-    if (byExtension == nullptr) {
+const FileFormat* formatOrError(const std::string& path, Diagnostics& diags) {
+    const FileFormat* f = formatOf(path);
+    if (f == nullptr) {
         diags.error("PPI005", at(path),
                     "cannot read '" + path + "': unsupported file extension '" +
                         fs::path(path).extension().string() + "' (ppfx reads " + extensionList() + ")");
-        return std::nullopt;
     }
-    if (!readableFile(path, diags)) {
+    return f;
+}
+
+std::optional<Image> decode(const FileFormat& byExtension, const codec::InputFile& in, Diagnostics& diags,
+                            const ReadOptions& options) {
+    const FileFormat& format = detectFormat(byExtension, in.bytes.data(), in.bytes.size());
+    try {
+        return format.codec().read(in, diags, options);
+    } catch (const std::bad_alloc&) {
+        diags.error("PPI001", at(in.path), "not enough memory to read image '" + in.path + "'");
+    } catch (const std::exception& e) {
+        codec::reportCorrupt(diags, in.path, e.what());
+    }
+    return std::nullopt;
+}
+
+} // namespace
+
+std::optional<Image> readImage(const std::string& path, Diagnostics& diags, const ReadOptions& options) {
+    const FileFormat* byExtension = formatOrError(path, diags);
+    if (byExtension == nullptr || !readableFile(path, diags)) {
         return std::nullopt;
     }
     codec::InputFile in;
@@ -247,15 +264,19 @@ std::optional<Image> readImage(const std::string& path, Diagnostics& diags, cons
     if (!readWholeFile(path, in.bytes, diags)) {
         return std::nullopt;
     }
-    const FileFormat& format = detectFormat(*byExtension, in.bytes.data(), in.bytes.size());
-    try {
-        return format.codec().read(in, diags, options);
-    } catch (const std::bad_alloc&) {
-        diags.error("PPI001", at(path), "not enough memory to read image '" + path + "'");
-    } catch (const std::exception& e) {
-        codec::reportCorrupt(diags, path, e.what());
+    return decode(*byExtension, in, diags, options);
+}
+
+std::optional<Image> decodeImage(const std::string& path, std::vector<unsigned char> bytes,
+                                 Diagnostics& diags, const ReadOptions& options) {
+    const FileFormat* byExtension = formatOrError(path, diags);
+    if (byExtension == nullptr) {
+        return std::nullopt;
     }
-    return std::nullopt;
+    codec::InputFile in;
+    in.path = path;
+    in.bytes = std::move(bytes);
+    return decode(*byExtension, in, diags, options);
 }
 
 bool isSupportedExtension(const std::string& path) {

@@ -10,6 +10,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace ppfx::image {
 
@@ -29,6 +30,12 @@ struct ReadOptions {
 // else (float EXR, Radiance HDR, float TIFF, 32-bit integer) F32. Channels beyond 4 are dropped with warning
 // PPI006. The encoding is Srgb for integer types and Linear for float types (see ReadOptions).
 std::optional<Image> readImage(const std::string& path, Diagnostics& diags, const ReadOptions& options = {});
+
+// What readImage does once the file is in memory: the bytes decoded as path's extension says (or as their
+// signature says, when it names another format), path used in messages. For bytes that come from elsewhere
+// than a file, and for the fuzzer of tests/fuzz, which feeds the same decoding as ppfx apply reads.
+std::optional<Image> decodeImage(const std::string& path, std::vector<unsigned char> bytes,
+                                 Diagnostics& diags, const ReadOptions& options = {});
 
 struct WriteOptions {
     std::optional<PixelType> type; // unset: defaultOutputType()

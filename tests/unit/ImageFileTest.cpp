@@ -792,6 +792,37 @@ TEST(ImageFileTest, UnknownExtensionIsPPI005) {
     EXPECT_EQ(folderEntries(dir), std::vector<std::string>{"x.gif"});
 }
 
+// decodeImage is readImage after the file is read: the same detection, codecs and errors, from memory.
+TEST(ImageFileTest, DecodeImageReadsFromMemoryAsReadImageReadsFiles) {
+    const fs::path dir = test::scratchDir("decode");
+    Diagnostics diags;
+    const fs::path png = dir / "a.png";
+    const fs::path jpg = dir / "b.jpg";
+    ASSERT_TRUE(writeImageAtomic(makePattern(9, 7, 4, PixelType::U16), png.string(), diags));
+    ASSERT_TRUE(writeImageAtomic(makePattern(9, 7, 3, PixelType::U8), jpg.string(), diags));
+    const std::string pngBytes = readBytes(png);
+    const std::optional<Image> fromFile = readImage(png.string(), diags);
+    const std::optional<Image> fromMemory =
+        decodeImage("memory.png", {pngBytes.begin(), pngBytes.end()}, diags);
+    ASSERT_TRUE(fromFile && fromMemory) << describe(diags);
+    EXPECT_EQ(fromMemory->pixels, fromFile->pixels);
+    EXPECT_EQ(fromMemory->type, PixelType::U16);
+    // A JPEG under a PNG name is read as JPEG, as readImage reads such a file.
+    const std::string jpgBytes = readBytes(jpg);
+    const std::optional<Image> renamed = decodeImage("memory.png", {jpgBytes.begin(), jpgBytes.end()}, diags);
+    ASSERT_TRUE(renamed) << describe(diags);
+    EXPECT_EQ(renamed->channels, 3);
+    EXPECT_TRUE(diags.empty()) << describe(diags);
+
+    Diagnostics cut;
+    EXPECT_FALSE(decodeImage("cut.png", {pngBytes.begin(), pngBytes.begin() + 40}, cut));
+    EXPECT_TRUE(cut.has("PPI002") || cut.has("PPI001")) << describe(cut);
+    EXPECT_NE(describe(cut).find("cut.png"), std::string::npos) << describe(cut);
+    Diagnostics gif;
+    EXPECT_FALSE(decodeImage("x.gif", {'G', 'I', 'F'}, gif));
+    EXPECT_TRUE(gif.has("PPI005")) << describe(gif);
+}
+
 TEST(ImageFileTest, TypeTheFormatCannotStoreIsRefused) {
     const fs::path dir = test::scratchDir("badtype");
     Diagnostics diags;
