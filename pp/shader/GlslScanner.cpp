@@ -29,8 +29,9 @@ bool GlslScanner::blanks() {
 }
 
 bool GlslScanner::word(std::string_view w) {
-    // Compared before the run is measured, so that a long word costs no more than w's length.
-    if (w.empty() || text_.compare(pos_, w.size(), w) != 0) {
+    // Compared before the run is measured, so that a long word costs no more than w's length; the first
+    // character alone turns most starts away.
+    if (w.empty() || pos_ >= text_.size() || text_[pos_] != w[0] || text_.compare(pos_, w.size(), w) != 0) {
         return false;
     }
     const std::size_t end = pos_ + w.size();

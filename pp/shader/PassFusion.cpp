@@ -257,7 +257,7 @@ std::string stripComments(const std::string& text) {
     std::string out;
     out.reserve(text.size());
     for (std::size_t i = 0; i < text.size(); ++i) {
-        if (text.compare(i, 2, "//") == 0) {
+        if (text[i] == '/' && text.compare(i, 2, "//") == 0) {
             out += ' ';
             while (i < text.size() && text[i] != '\n') {
                 ++i;
@@ -265,10 +265,10 @@ std::string stripComments(const std::string& text) {
             if (i < text.size()) {
                 out += '\n';
             }
-        } else if (text.compare(i, 2, "/*") == 0) {
+        } else if (text[i] == '/' && text.compare(i, 2, "/*") == 0) {
             out += ' ';
             i += 2;
-            while (i < text.size() && text.compare(i, 2, "*/") != 0) {
+            while (i < text.size() && !(text[i] == '*' && text.compare(i, 2, "*/") == 0)) {
                 if (text[i] == '\n') {
                     out += '\n';
                 }

@@ -162,12 +162,12 @@ std::vector<std::string> vec4Outputs(const std::string& code) {
     std::string plain;
     plain.reserve(code.size());
     for (std::size_t i = 0; i < code.size(); ++i) {
-        if (code.compare(i, 2, "//") == 0) {
+        if (code[i] == '/' && code.compare(i, 2, "//") == 0) {
             i = code.find('\n', i);
             if (i == std::string::npos) {
                 break;
             }
-        } else if (code.compare(i, 2, "/*") == 0) {
+        } else if (code[i] == '/' && code.compare(i, 2, "/*") == 0) {
             i = code.find("*/", i + 2);
             if (i == std::string::npos) {
                 break;
