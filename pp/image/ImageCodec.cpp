@@ -175,7 +175,7 @@ std::optional<Image> allocateForRead(const std::string& path, const ReadLayout& 
     // A corrupt header can claim any size; refuse what cannot be addressed instead of wrapping around.
     const auto w = static_cast<std::uint64_t>(layout.width);
     const auto h = static_cast<std::uint64_t>(layout.height);
-    const std::uint64_t limit = std::uint64_t{1} << 40;
+    const std::uint64_t limit = options.maxImageBytes > 0 ? options.maxImageBytes : std::uint64_t{1} << 40;
     if (layout.width > INT_MAX || layout.height > INT_MAX || w > limit / h ||
         w * h > limit / (static_cast<std::uint64_t>(keep) * bytesPerChannel(layout.type))) {
         diags.error("PPI003", at(path), "image '" + path + "' is too large (" + size + ")");

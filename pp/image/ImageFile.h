@@ -8,6 +8,7 @@
 #include "base/Diagnostic.h"
 #include "image/Image.h"
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,11 @@ struct ReadOptions {
     // When true, an 8/16-bit file is taken as linear instead of sRGB (and a float file as sRGB): the override
     // of the automatic rule "integer files are sRGB, float files are linear".
     bool invertEncodingGuess = false;
+    // The largest image, in bytes of the decoded pixels, that a read allocates; a file whose header claims
+    // more is PPI003. 0: 1 TiB, the bound of what can be addressed. A corrupt header can claim any size and
+    // the pixels are allocated before they are decoded: the fuzzer (tests/fuzz) sets a small bound so that
+    // such a header costs it no memory.
+    std::uint64_t maxImageBytes = 0;
 };
 
 // Reads the first subimage at its top mip level. 8-bit files give U8, 16-bit U16, half EXR F16, everything

@@ -47,20 +47,23 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    // A header may claim any size, and the pixels are allocated (and zeroed) before they are decoded: a small
+    // bound keeps such inputs from spending the run's time and memory (the files ppfx reads keep 1 TiB).
+    ppfx::image::ReadOptions options;
+    options.maxImageBytes = std::uint64_t{16} << 20;
     ppfx::Diagnostics diags;
     std::vector<unsigned char> bytes(data, data + size);
-    auto img =
-        ppfx::image::decodeImage(std::string("fuzz.") + extensionOf(data, size), std::move(bytes), diags);
+    auto img = ppfx::image::decodeImage(std::string("fuzz.") + extensionOf(data, size), std::move(bytes),
+                                        diags, options);
     if (img && img->pixels.size() != img->byteSize()) {
         std::abort(); // a decoded image holds exactly its pixels
     }
     const std::string text = ppfx::formatDiagnostics(diags);
     static const bool print = std::getenv("PPFX_FUZZ_PRINT") != nullptr; // when reproducing one input
     if (print) {
-        std::fprintf(
-            stderr, "%s%s\n", text.c_str(),
-            img ? ("decoded " + std::to_string(img->width) + "x" + std::to_string(img->height)).c_str()
-                : "not decoded");
+        const std::string result =
+            img ? "decoded " + std::to_string(img->width) + "x" + std::to_string(img->height) : "not decoded";
+        std::fprintf(stderr, "%s%s\n", text.c_str(), result.c_str());
     }
     return 0;
 }

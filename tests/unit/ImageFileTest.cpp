@@ -823,6 +823,21 @@ TEST(ImageFileTest, DecodeImageReadsFromMemoryAsReadImageReadsFiles) {
     EXPECT_TRUE(gif.has("PPI005")) << describe(gif);
 }
 
+// ReadOptions::maxImageBytes bounds what a header may make a read allocate (the fuzzer's small bound).
+TEST(ImageFileTest, MaxImageBytesRefusesLargerHeadersAsPPI003) {
+    const fs::path path = test::scratchDir("max-bytes") / "a.png";
+    Diagnostics diags;
+    ASSERT_TRUE(writeImageAtomic(makePattern(8, 8, 4, PixelType::U8), path.string(), diags));
+    ReadOptions exact;
+    exact.maxImageBytes = 8 * 8 * 4;
+    EXPECT_TRUE(readImage(path.string(), diags, exact)) << describe(diags);
+    ReadOptions less;
+    less.maxImageBytes = 8 * 8 * 4 - 1;
+    EXPECT_FALSE(readImage(path.string(), diags, less));
+    EXPECT_TRUE(diags.has("PPI003")) << describe(diags);
+    EXPECT_NE(describe(diags).find("too large (8x8)"), std::string::npos) << describe(diags);
+}
+
 TEST(ImageFileTest, TypeTheFormatCannotStoreIsRefused) {
     const fs::path dir = test::scratchDir("badtype");
     Diagnostics diags;
