@@ -148,6 +148,10 @@ void reportWriteFailure(Diagnostics& diags, const std::string& path, const std::
     diags.error("PPI004", at(path), "cannot write '" + path + "': " + detail);
 }
 
+std::uint64_t maxImageBytes(const ReadOptions& options) {
+    return options.maxImageBytes > 0 ? options.maxImageBytes : std::uint64_t{1} << 40;
+}
+
 std::optional<Image> allocateForRead(const std::string& path, const ReadLayout& layout,
                                      const ReadOptions& options, Diagnostics& diags) {
     const std::string size = std::to_string(layout.width) + "x" + std::to_string(layout.height);
@@ -175,7 +179,7 @@ std::optional<Image> allocateForRead(const std::string& path, const ReadLayout& 
     // A corrupt header can claim any size; refuse what cannot be addressed instead of wrapping around.
     const auto w = static_cast<std::uint64_t>(layout.width);
     const auto h = static_cast<std::uint64_t>(layout.height);
-    const std::uint64_t limit = options.maxImageBytes > 0 ? options.maxImageBytes : std::uint64_t{1} << 40;
+    const std::uint64_t limit = maxImageBytes(options);
     if (layout.width > INT_MAX || layout.height > INT_MAX || w > limit / h ||
         w * h > limit / (static_cast<std::uint64_t>(keep) * bytesPerChannel(layout.type))) {
         diags.error("PPI003", at(path), "image '" + path + "' is too large (" + size + ")");

@@ -97,6 +97,9 @@ struct ReadLayout {
     PixelType type = PixelType::U8;
 };
 
+// The most bytes of decoded pixels a read may allocate: ReadOptions::maxImageBytes, 1 TiB when that is 0.
+std::uint64_t maxImageBytes(const ReadOptions& options);
+
 // Checks a header (PPI003 for a zero or unaddressable size or no channels), warns about dropped channels
 // (PPI006), and allocates the image with the encoding rule of ReadOptions (PPI001 when memory runs out). The
 // pixels are not zeroed: the codec must write every byte before it returns the image.

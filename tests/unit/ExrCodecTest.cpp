@@ -342,6 +342,43 @@ TEST(ExrCodecTest, CorruptDataNeverCrashes) {
     EXPECT_TRUE(text.has("PPI002")) << describe(text);
 }
 
+// A header's claims are checked against the file before OpenEXR allocates for them (the image fuzzer's
+// slowest inputs: a few hundred bytes that made it allocate gigabytes).
+TEST(ExrCodecTest, HeaderClaimsBeyondTheFileAreRefusedFirst) {
+    const fs::path dir = test::scratchDir("exr-header-claims");
+    Diagnostics diags;
+    const fs::path good = dir / "good.exr";
+    ASSERT_TRUE(image::writeImageAtomic(noise(8, 8, 3, PixelType::F16), good.string(), diags));
+    const std::string bytes = bytesOf(good);
+    auto patched = [&](const std::string& name, std::size_t offset, std::int32_t value) {
+        std::string b = bytes;
+        const std::size_t at = b.find(name);
+        EXPECT_NE(at, std::string::npos) << name;
+        std::memcpy(&b[at + offset], &value, 4);
+        return test::writeFile(dir / ("patched-" + std::to_string(value) + ".exr"), b);
+    };
+    // "compression\0compression\0" then the size of its one-byte value.
+    Diagnostics attribute;
+    EXPECT_FALSE(image::readImage(patched("compression", 24, 0x7fffffff).string(), attribute));
+    EXPECT_TRUE(attribute.has("PPI002")) << describe(attribute);
+    EXPECT_NE(describe(attribute).find("attribute 'compression' claims 2147483647 bytes"), std::string::npos)
+        << describe(attribute);
+    // "dataWindow\0box2i\0", the size (16), then xMin, yMin, xMax, yMax.
+    const fs::path wide = patched("dataWindow", 17 + 4 + 8, 1 << 30);
+    image::ReadOptions small;
+    small.maxImageBytes = std::uint64_t{16} << 20;
+    Diagnostics large;
+    EXPECT_FALSE(image::readImage(wide.string(), large, small));
+    EXPECT_TRUE(large.has("PPI003")) << describe(large);
+    EXPECT_NE(describe(large).find("too large (1073741825x8)"), std::string::npos) << describe(large);
+    // The header cut in the middle of an attribute.
+    Diagnostics cut;
+    EXPECT_FALSE(image::readImage(test::writeFile(dir / "cut.exr", bytes.substr(0, 60)).string(), cut));
+    EXPECT_TRUE(cut.has("PPI002")) << describe(cut);
+    // The untouched file still reads.
+    EXPECT_TRUE(image::readImage(good.string(), diags)) << describe(diags);
+}
+
 TEST(ExrCodecTest, DeepFilesAreUnsupportedContent) {
     // The version field's non-image bit marks deep data.
     const fs::path dir = test::scratchDir("exr-deep");
