@@ -1,5 +1,7 @@
 #include "image/ExrCodec.h"
 
+#include "image/ExrHeaderCheck.h"
+
 #include <Iex.h>
 #include <ImfChannelList.h>
 #include <ImfCompression.h>
@@ -74,73 +76,6 @@ public:
 private:
     OutputFile& out_;
 };
-
-// The headers' attributes, walked before OpenEXR reads them: OpenEXR allocates an attribute's value, and its
-// line buffers for the data window, as the header claims, before it reads a byte of them, so a corrupt header
-// of a few hundred bytes made it allocate gigabytes. Each attribute must fit in the file (PPI002), and the
-// first part's data window must fit in ReadOptions::maxImageBytes at two bytes a pixel, the least a decoded
-// pixel takes (PPI003; allocateForRead checks the exact size later). False after reporting.
-bool headersFit(const InputFile& in, const ReadOptions& options, Diagnostics& diags) {
-    const std::vector<unsigned char>& b = in.bytes;
-    int version = 0;
-    std::memcpy(&version, b.data() + 4, 4);
-    const bool multipart = Imf::isMultiPart(version);
-    std::size_t pos = 8;
-    auto cString = [&](std::string& out) {
-        const auto* end = static_cast<const unsigned char*>(std::memchr(b.data() + pos, 0, b.size() - pos));
-        if (end == nullptr) {
-            return false;
-        }
-        out.assign(reinterpret_cast<const char*>(b.data() + pos),
-                   static_cast<std::size_t>(end - (b.data() + pos)));
-        pos = static_cast<std::size_t>(end - b.data()) + 1;
-        return true;
-    };
-    bool firstPart = true;
-    while (true) {
-        if (pos >= b.size()) {
-            reportCorrupt(diags, in.path, "the header ends early (truncated)");
-            return false;
-        }
-        if (b[pos] == 0) { // an empty name ends a header; in a multi-part file, an empty header the list
-            ++pos;
-            if (!multipart || (pos < b.size() && b[pos] == 0)) {
-                return true;
-            }
-            firstPart = false;
-            continue;
-        }
-        std::string name;
-        std::string type;
-        std::int32_t size = 0;
-        if (!cString(name) || !cString(type) || b.size() - pos < 4) {
-            reportCorrupt(diags, in.path, "the header ends early (truncated)");
-            return false;
-        }
-        std::memcpy(&size, b.data() + pos, 4);
-        pos += 4;
-        if (size < 0 || static_cast<std::size_t>(size) > b.size() - pos) {
-            reportCorrupt(diags, in.path,
-                          "the header's attribute '" + name + "' claims " + std::to_string(size) +
-                              " bytes, and the file has " + std::to_string(b.size() - pos) + " left");
-            return false;
-        }
-        if (firstPart && name == "dataWindow" && type == "box2i" && size == 16) {
-            std::int32_t box[4];
-            std::memcpy(box, b.data() + pos, 16);
-            const std::int64_t w = std::int64_t{box[2]} - box[0] + 1;
-            const std::int64_t h = std::int64_t{box[3]} - box[1] + 1;
-            if (w > 0 && h > 0 &&
-                static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h) > maxImageBytes(options) / 2) {
-                diags.error("PPI003", at(in.path),
-                            "image '" + in.path + "' is too large (" + std::to_string(w) + "x" +
-                                std::to_string(h) + ")");
-                return false;
-            }
-        }
-        pos += static_cast<std::size_t>(size);
-    }
-}
 
 enum class Role { R, G, B, A, Y, Other };
 
@@ -417,7 +352,7 @@ std::optional<Image> ExrCodec::read(const InputFile& in, Diagnostics& diags,
         reportCorrupt(diags, in.path, "the file ends early (truncated)");
         return std::nullopt;
     }
-    if (!headersFit(in, options, diags)) {
+    if (!checkExrHeaders(in, options, diags)) {
         return std::nullopt;
     }
     try {

@@ -7,7 +7,10 @@
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
+#include <ImfMultiPartOutputFile.h>
 #include <ImfOutputFile.h>
+#include <ImfOutputPart.h>
+#include <ImfPartType.h>
 #include <ImfRgbaFile.h>
 #include <ImfTiledOutputFile.h>
 #include <OpenImageIO/imageio.h>
@@ -363,6 +366,12 @@ TEST(ExrCodecTest, HeaderClaimsBeyondTheFileAreRefusedFirst) {
     EXPECT_TRUE(attribute.has("PPI002")) << describe(attribute);
     EXPECT_NE(describe(attribute).find("attribute 'compression' claims 2147483647 bytes"), std::string::npos)
         << describe(attribute);
+    // OpenEXR reads a compression as one byte whatever its size says: another size is refused.
+    Diagnostics fixed;
+    EXPECT_FALSE(image::readImage(patched("compression", 24, 2).string(), fixed));
+    EXPECT_TRUE(fixed.has("PPI002")) << describe(fixed);
+    EXPECT_NE(describe(fixed).find("of type compression has 2 bytes, its content 1"), std::string::npos)
+        << describe(fixed);
     // "dataWindow\0box2i\0", the size (16), then xMin, yMin, xMax, yMax.
     const fs::path wide = patched("dataWindow", 17 + 4 + 8, 1 << 30);
     image::ReadOptions small;
@@ -377,6 +386,37 @@ TEST(ExrCodecTest, HeaderClaimsBeyondTheFileAreRefusedFirst) {
     EXPECT_TRUE(cut.has("PPI002")) << describe(cut);
     // The untouched file still reads.
     EXPECT_TRUE(image::readImage(good.string(), diags)) << describe(diags);
+}
+
+// A multi-part file: every header is walked (image/ExrHeaderCheck.h), the first part is the image.
+TEST(ExrCodecTest, MultiPartFilesGiveTheirFirstPart) {
+    const fs::path path = test::scratchDir("exr-multipart") / "two.exr";
+    std::vector<Imf::Header> headers(2, Imf::Header(4, 3));
+    for (int p = 0; p < 2; ++p) {
+        headers[p].setName(p == 0 ? "first" : "second");
+        headers[p].setType(Imf::SCANLINEIMAGE);
+        headers[p].channels().insert(p == 0 ? "R" : "Y", Imf::Channel(Imf::FLOAT));
+    }
+    std::vector<float> px(12);
+    {
+        Imf::MultiPartOutputFile file(path.c_str(), headers.data(), 2);
+        for (int p = 0; p < 2; ++p) {
+            for (std::size_t i = 0; i < px.size(); ++i) {
+                px[i] = static_cast<float>(p * 100 + static_cast<int>(i));
+            }
+            Imf::OutputPart part(file, p);
+            Imf::FrameBuffer fb;
+            fb.insert(p == 0 ? "R" : "Y", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(px.data()), 4, 16));
+            part.setFrameBuffer(fb);
+            part.writePixels(3);
+        }
+    }
+    Diagnostics diags;
+    const std::optional<Image> img = image::readImage(path.string(), diags);
+    ASSERT_TRUE(img) << describe(diags);
+    EXPECT_EQ(img->width, 4);
+    EXPECT_EQ(img->height, 3);
+    EXPECT_FLOAT_EQ(img->sample(3, 2, 0), 11.0f);
 }
 
 TEST(ExrCodecTest, DeepFilesAreUnsupportedContent) {
