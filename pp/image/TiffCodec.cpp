@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdarg>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -36,9 +37,15 @@ int onWarning(TIFF* /*tif*/, void* /*user*/, const char* /*module*/, const char*
 
 class Options {
 public:
-    explicit Options(TiffMessages& messages) : options_(TIFFOpenOptionsAlloc()) {
+    // maxAlloc, when not 0: the largest single allocation libtiff may make (its own buffers and tables, which
+    // a header sizes as it likes).
+    explicit Options(TiffMessages& messages, std::uint64_t maxAlloc = 0) : options_(TIFFOpenOptionsAlloc()) {
         TIFFOpenOptionsSetErrorHandlerExtR(options_, onError, &messages);
         TIFFOpenOptionsSetWarningHandlerExtR(options_, onWarning, &messages);
+        if (maxAlloc > 0) {
+            TIFFOpenOptionsSetMaxSingleMemAlloc(
+                options_, static_cast<tmsize_t>(std::min<std::uint64_t>(maxAlloc, INT64_MAX)));
+        }
     }
     ~Options() { TIFFOpenOptionsFree(options_); }
     Options(const Options&) = delete;
@@ -263,7 +270,9 @@ bool readPixels(TIFF* tif, const Layout& l, Image& img, std::string& reason) {
         reason = "invalid strip or tile size";
         return false;
     }
-    std::vector<unsigned char> chunk(static_cast<std::size_t>(chunkSize));
+    // Not zeroed: only what libtiff decoded is read (got is checked below), and a corrupt header's strip can
+    // be far larger than its data, which then costs no memory it does not fill.
+    const auto chunk = std::make_unique_for_overwrite<unsigned char[]>(static_cast<std::size_t>(chunkSize));
     std::uint32_t chunkWidth = l.width;
     std::uint32_t chunkHeight = 0;
     if (tiled) {
@@ -286,11 +295,11 @@ bool readPixels(TIFF* tif, const Layout& l, Image& img, std::string& reason) {
                 const std::uint32_t cols = std::min(chunkWidth, l.width - x0);
                 tmsize_t got = 0;
                 if (tiled) {
-                    got = TIFFReadEncodedTile(tif, TIFFComputeTile(tif, x0, y0, 0, sample), chunk.data(),
+                    got = TIFFReadEncodedTile(tif, TIFFComputeTile(tif, x0, y0, 0, sample), chunk.get(),
                                               chunkSize);
                 } else {
                     got =
-                        TIFFReadEncodedStrip(tif, TIFFComputeStrip(tif, y0, sample), chunk.data(), chunkSize);
+                        TIFFReadEncodedStrip(tif, TIFFComputeStrip(tif, y0, sample), chunk.get(), chunkSize);
                 }
                 // A short strip is a truncated one: libtiff returns what it could decode.
                 const std::size_t needed = tiled
@@ -301,7 +310,7 @@ bool readPixels(TIFF* tif, const Layout& l, Image& img, std::string& reason) {
                     return false;
                 }
                 for (std::uint32_t r = 0; r < rows; ++r) {
-                    const unsigned char* src = chunk.data() + r * chunkRowBytes;
+                    const unsigned char* src = chunk.get() + r * chunkRowBytes;
                     std::byte* dst = rowOf(img, static_cast<int>(y0 + r)) +
                                      (static_cast<std::size_t>(x0) * img.channels + plane) * bpc;
                     if (!planar && chunkSamples == img.channels && stored) {
@@ -333,7 +342,7 @@ bool TiffCodec::matches(const unsigned char* head, std::size_t size) {
 std::optional<Image> TiffCodec::read(const InputFile& in, Diagnostics& diags,
                                      const ReadOptions& options) const {
     TiffMessages messages;
-    const Options opts(messages);
+    const Options opts(messages, options.maxImageBytes);
     MemoryHandle memory{in.bytes.data(), in.bytes.size(), 0};
     // Read-only files are "mapped" through memoryMap: libtiff decodes straight from the buffer.
     TiffHandle tif(TIFFClientOpenExt(in.path.c_str(), "r", &memory, memoryRead, refuseWrite, memorySeek,
@@ -354,6 +363,16 @@ std::optional<Image> TiffCodec::read(const InputFile& in, Diagnostics& diags,
     layout.height = l.height;
     layout.channelNames = channelNames(l);
     layout.type = imageType(l);
+    // A strip or tile holds every sample of the file, those the image drops too (65025 of them in an input of
+    // the image fuzzer, which made one strip of an 8x28778 image 60 GB): it must fit the same bound.
+    const tmsize_t chunkSize =
+        TIFFIsTiled(tif.get()) != 0 ? TIFFTileSize(tif.get()) : TIFFStripSize(tif.get());
+    if (chunkSize > 0 && static_cast<std::uint64_t>(chunkSize) > maxImageBytes(options)) {
+        diags.error("PPI003", at(in.path),
+                    "image '" + in.path + "' is too large (" + std::to_string(chunkSize) +
+                        " bytes in one strip or tile)");
+        return std::nullopt;
+    }
     std::optional<Image> img = allocateForRead(in.path, layout, options, diags);
     if (!img) {
         return std::nullopt;

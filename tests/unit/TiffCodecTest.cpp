@@ -3,8 +3,10 @@
 // tiled, planar, LZW, uint32, double, many samples), the palette variant that goes to OpenImageIO's module,
 // and truncated files and failed writes.
 #include "CodecTestSupport.h"
+#include "TestSupport.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <tiffio.h>
 
@@ -385,6 +387,23 @@ TEST(TiffCodecTest, CorruptDataNeverCrashes) {
         EXPECT_FALSE(image::readImage((dir / "bad.tif").string(), bad));
         EXPECT_TRUE(bad.has("PPI002")) << describe(bad);
     }
+}
+
+// The image fuzzer's input (tests/fuzz/corpus/image/regression-65025-samples.tif): an 8x28778 grey image
+// with 65024 extra samples, whose one strip would take 60 GB. Within a bound it is refused before anything is
+// allocated; without one, the strip is allocated unzeroed and the short data refused, neither crashing nor
+// touching 60 GB.
+TEST(TiffCodecTest, AStripBeyondTheBoundIsRefusedBeforeItIsAllocated) {
+    const fs::path file = test::sourceDir() / "tests/fuzz/corpus/image/regression-65025-samples.tif";
+    image::ReadOptions bounded;
+    bounded.maxImageBytes = std::uint64_t{16} << 20;
+    Diagnostics small;
+    EXPECT_FALSE(image::readImage(file.string(), small, bounded));
+    EXPECT_TRUE(small.has("PPI003")) << describe(small);
+    EXPECT_NE(describe(small).find("bytes in one strip or tile"), std::string::npos) << describe(small);
+    Diagnostics unbounded;
+    EXPECT_FALSE(image::readImage(file.string(), unbounded));
+    EXPECT_TRUE(unbounded.has("PPI002") || unbounded.has("PPI001")) << describe(unbounded);
 }
 
 TEST(TiffCodecTest, FailedWritesArePPI004AndLeaveNothing) {
