@@ -5,7 +5,7 @@ PRESET_FLAGS ?= -DCMAKE_BUILD_TYPE=RelWithDebInfo
 JOBS ?= $(shell nproc)
 DEMO_OUT ?= $(BUILD)/demo/sample-seed-example.png
 
-.PHONY: all setup configure build demo test test-asan gallery accuracy bench bench-quick fuzz clean format
+.PHONY: all setup configure build demo test test-asan gallery accuracy bench bench-quick fuzz fuzz-ci clean format
 
 all: build
 
@@ -38,12 +38,15 @@ test-asan: setup
 	cmake --build build-asan -j $(JOBS)
 	ctest --preset asan-ubsan -j $(JOBS) --timeout 1800 -LE bench
 
-# A short run of every libFuzzer target (tests/fuzz/README.md; clang, ASan, UBSan, in build-fuzz/); FUZZ_SECONDS
-# per target. Not part of make test yet: the fusion analysis's std::regex must first give way to a scanner that
-# cannot recurse per character of an adversarial input (tests/fuzz/README.md).
-FUZZ_SECONDS ?= 15
+# The libFuzzer targets (tests/fuzz/README.md; clang, ASan, UBSan, in build-fuzz/): every seed of
+# tests/fuzz/corpus replayed once, then each target run for FUZZ_SECONDS; fails on any crash or sanitizer
+# report. fuzz-ci is the gate for CI: the same with 20 s per target unless FUZZ_SECONDS says otherwise
+# (FUZZ_SECONDS=0: the replay only).
 fuzz: setup
-	bash tests/fuzz/run.sh $(FUZZ_SECONDS)
+	JOBS=$(JOBS) bash tests/fuzz/run.sh $(or $(FUZZ_SECONDS),60)
+
+fuzz-ci: setup
+	JOBS=$(JOBS) bash tests/fuzz/run.sh $(or $(FUZZ_SECONDS),20)
 
 # Renders every effect on the shipped photo and HDR image into docs/gallery/ (contact sheets + one image each).
 gallery: build
