@@ -75,12 +75,11 @@ bool checkExrHeaders(const InputFile& in, const ReadOptions& options, Diagnostic
         pos = static_cast<std::size_t>(end - b.data()) + 1;
         return true;
     };
-    auto tooLarge = [&](const std::string& what, std::uint64_t w, std::uint64_t h) {
-        diags.error("PPI003", at(in.path),
-                    "image '" + in.path + "' is too large (" + what + std::to_string(w) + "x" +
-                        std::to_string(h) + ")");
+    auto tooLarge = [&](const std::string& what) {
+        diags.error("PPI003", at(in.path), "image '" + in.path + "' is too large (" + what + ")");
         return false;
     };
+    auto size = [](std::uint64_t w, std::uint64_t h) { return std::to_string(w) + "x" + std::to_string(h); };
     Part part;
     while (true) {
         if (pos >= b.size()) {
@@ -92,12 +91,17 @@ bool checkExrHeaders(const InputFile& in, const ReadOptions& options, Diagnostic
             const std::uint64_t pixel = std::max<std::uint64_t>(part.pixelBytes, 2);
             if (part.width > 0 && part.height > 0 &&
                 (part.width > limit / part.height || part.width * part.height > limit / pixel)) {
-                return tooLarge("", part.width, part.height);
+                return tooLarge(size(part.width, part.height));
+            }
+            // OpenEXR's line buffers and their compressors hold a whole chunk of lines (up to 256, DWAB's),
+            // however few lines the image has: an image one line high and millions wide took 280 MB.
+            if (part.width > 0 && part.width > limit / (pixel * 256)) {
+                return tooLarge(std::to_string(part.width) + " pixels a line, for buffers of 256 lines");
             }
             if (part.tileWidth > 0 && part.tileHeight > 0 &&
                 (part.tileWidth > limit / part.tileHeight ||
                  part.tileWidth * part.tileHeight > limit / pixel)) {
-                return tooLarge("tiles of ", part.tileWidth, part.tileHeight);
+                return tooLarge("tiles of " + size(part.tileWidth, part.tileHeight));
             }
             if (!multipart || (pos < b.size() && b[pos] == 0)) {
                 return true;
@@ -111,16 +115,16 @@ bool checkExrHeaders(const InputFile& in, const ReadOptions& options, Diagnostic
             reportCorrupt(diags, in.path, "the header ends early (truncated)");
             return false;
         }
-        const auto size = static_cast<std::int32_t>(u32(b.data() + pos));
+        const auto claimed = static_cast<std::int32_t>(u32(b.data() + pos));
         pos += 4;
         const std::size_t left = b.size() - pos;
-        if (size < 0 || static_cast<std::size_t>(size) > left) {
+        if (claimed < 0 || static_cast<std::size_t>(claimed) > left) {
             reportCorrupt(diags, in.path,
-                          "the header's attribute '" + name + "' claims " + std::to_string(size) +
+                          "the header's attribute '" + name + "' claims " + std::to_string(claimed) +
                               " bytes, and the file has " + std::to_string(left) + " left");
             return false;
         }
-        const auto n = static_cast<std::size_t>(size);
+        const auto n = static_cast<std::size_t>(claimed);
         const unsigned char* value = b.data() + pos;
         std::size_t content = fixedSize(type);
         if (type == "chlist") {

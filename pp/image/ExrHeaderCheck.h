@@ -12,8 +12,9 @@
 namespace ppfx::image::codec {
 
 // PPI002 when an attribute does not fit in the file or does not have the size its content takes, PPI003 when
-// a part's pixels, every channel at its stored size, or one of its tiles would exceed
-// ReadOptions::maxImageBytes. False after reporting. in starts with the OpenEXR magic number and a version.
+// a part's pixels, every channel at its stored size, 256 of its lines (OpenEXR's largest chunk) or one of its
+// tiles would exceed ReadOptions::maxImageBytes. False after reporting. in starts with the OpenEXR magic
+// number and a version.
 bool checkExrHeaders(const InputFile& in, const ReadOptions& options, Diagnostics& diags);
 
 } // namespace ppfx::image::codec
