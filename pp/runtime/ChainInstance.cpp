@@ -212,6 +212,8 @@ struct ChainInstance::Impl {
     const Registries* registries = nullptr;
     format::SearchPaths paths;
     std::uint64_t seed = 0;
+    // The driver's memory budget, asked once: prepare runs for every image of a batch.
+    std::optional<std::size_t> memoryBudget;
     std::vector<PassGpu> passes;
     std::vector<std::unique_ptr<PassController>>
         controllers; // per LoadedChain::controllers entry, may be null
@@ -663,7 +665,10 @@ bool ChainInstance::prepare(int width, int height, image::Encoding inputEncoding
         o.maxTargetSize = std::min(o.maxTargetSize, static_cast<int>(maxSize));
     }
     if (o.maxTargetBytes == 0) {
-        o.maxTargetBytes = gpu::memoryBudget();
+        if (!impl_->memoryBudget) {
+            impl_->memoryBudget = gpu::memoryBudget();
+        }
+        o.maxTargetBytes = *impl_->memoryBudget;
     }
     GLint maxUnits = 0;
     glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &maxUnits);
