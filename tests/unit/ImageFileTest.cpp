@@ -271,27 +271,9 @@ Image writeAndRead(const Image& img, const fs::path& path, const WriteOptions& o
     return back.value_or(Image{});
 }
 
-// Compares every sample of the read image against the pattern of `type` (which may differ from back.type when
-// the file stores a wider type).
-void expectPatternValues(const Image& back, int w, int h, int channels, PixelType type,
-                         float tolerance = 0.0f) {
-    ASSERT_EQ(back.width, w);
-    ASSERT_EQ(back.height, h);
-    ASSERT_EQ(back.channels, channels);
-    ASSERT_EQ(back.pixels.size(), back.byteSize());
-    for (int y = 0; y < h; ++y) {
-        for (int x = 0; x < w; ++x) {
-            for (int c = 0; c < channels; ++c) {
-                ASSERT_NEAR(back.sample(x, y, c), pattern(x, y, c, type), tolerance)
-                    << "at x=" << x << " y=" << y << " c=" << c;
-            }
-        }
-    }
-}
-
 void expectPattern(const Image& back, int w, int h, int channels, PixelType type, float tolerance) {
     ASSERT_EQ(back.type, type);
-    expectPatternValues(back, w, h, channels, type, tolerance);
+    codectest::expectPattern(back, w, h, channels, type, tolerance);
 }
 
 struct RoundTripCase {
@@ -317,7 +299,7 @@ TEST_P(ImageFileRoundTrip, LosslessFormatsKeepEveryValue) {
         const PixelType readType = p.readType.value_or(p.type);
         ASSERT_EQ(back.type, readType);
         ASSERT_EQ(isFloat(readType), isFloat(p.type));
-        expectPatternValues(back, w, h, p.channels, p.type);
+        codectest::expectPattern(back, w, h, p.channels, p.type);
         EXPECT_EQ(back.encoding, fileEncoding(p.type));
     }
     EXPECT_EQ(folderEntries(dir).size(), 3u) << "temporary files left behind";
