@@ -3,6 +3,7 @@
 // the next image and encoding of the last overlapping the GPU work on the current one.
 #include "cli/ApplyJobs.h"
 #include "cli/CreatedFolders.h"
+#include "cli/StopSignals.h"
 #include "cli/Support.h"
 #include "gpu/ImageTransfer.h"
 #include "image/ImageFile.h"
@@ -161,6 +162,9 @@ void printLocked(const Diagnostics& d) {
 }
 
 int runApply(const ApplyOptions& o, const CommonOptions& common) {
+    // From here Ctrl-C and SIGTERM stop between images (cli/StopSignals.h): a batch ends with complete
+    // outputs only, no temporary, and the folder it created removed when it wrote nothing.
+    const StopSignals stop;
     Diagnostics diags;
     auto fail = [&](int code) {
         printDiagnostics(diags);
@@ -259,8 +263,13 @@ int runApply(const ApplyOptions& o, const CommonOptions& common) {
     OutputWriter writer(o.quiet, 2);
     std::size_t failedInputs = 0;
     bool contextLost = false;
+    std::size_t stoppedAt = jobs->jobs.size(); // the first job a stop signal left undone
     std::future<Decoded> next;
     for (std::size_t i = 0; i < jobs->jobs.size(); ++i) {
+        if (stop.received() != 0) {
+            stoppedAt = i;
+            break;
+        }
         const ApplyJob& job = jobs->jobs[i];
         Decoded cur = i == 0 ? std::move(first) : next.get();
         if (i + 1 < jobs->jobs.size()) {
@@ -335,6 +344,11 @@ int runApply(const ApplyOptions& o, const CommonOptions& common) {
             continue;
         }
         printLocked(jd); // warnings
+        // Stopped while this image ran: it is not written, so a resume does it again in full.
+        if (stop.received() != 0) {
+            stoppedAt = i;
+            break;
+        }
         image::WriteOptions wo;
         wo.type = outType;
         wo.jpegQuality = o.jpegQuality;
@@ -357,6 +371,17 @@ int runApply(const ApplyOptions& o, const CommonOptions& common) {
     }
     if (contextLost) {
         return kExitNoGpu;
+    }
+    if (stoppedAt < jobs->jobs.size()) {
+        std::lock_guard<std::mutex> lock(OutputWriter::printMutex());
+        std::cerr << "ppfx: stopped by " << stop.receivedName() << ": "
+                  << (jobs->batch ? std::to_string(jobs->jobs.size() - stoppedAt) + " of " +
+                                        std::to_string(jobs->jobs.size()) +
+                                        " image(s) not started (the same command with --skip-existing "
+                                        "resumes)"
+                                  : std::string("nothing written"))
+                  << "\n";
+        return stop.exitCode();
     }
     if (failed == 0) {
         return kExitOk;

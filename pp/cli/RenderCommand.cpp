@@ -1,5 +1,6 @@
 // ppfx render SCENE.gltf -o OUT: a glTF scene through the deferred passes of a scene-renderer file, then
 // optionally through .pp chains, into an image file; optionally the HDR image and GBuffer views too.
+#include "cli/StopSignals.h"
 #include "cli/Support.h"
 #include "gpu/TextureReadback.h"
 #include "image/ImageFile.h"
@@ -112,6 +113,8 @@ image::Image aovImage(const deferred::SceneRenderer& r, const deferred::GBufferV
 }
 
 int runRender(const RenderOptions& o, const CommonOptions& common) {
+    // Ctrl-C and SIGTERM stop between frames and files (cli/StopSignals.h): what is written is complete.
+    const StopSignals stop;
     Diagnostics diags;
     auto fail = [&](int code) {
         printDiagnostics(diags);
@@ -248,7 +251,20 @@ int runRender(const RenderOptions& o, const CommonOptions& common) {
         }
         return !lost.empty();
     };
+    int written = 0;
+    const auto stopped = [&] {
+        if (stop.received() == 0) {
+            return false;
+        }
+        printDiagnostics(diags);
+        std::cerr << "ppfx: stopped by " << stop.receivedName() << " after " << written
+                  << " file(s) written\n";
+        return true;
+    };
     for (int f = 0; f < o.frames; ++f) {
+        if (stopped()) {
+            return stop.exitCode();
+        }
         runtime::FrameTime ft;
         ft.frame = f;
         ft.dt = 1.0 / o.fps;
@@ -278,12 +294,16 @@ int runRender(const RenderOptions& o, const CommonOptions& common) {
         if (!image::writeImageAtomic(*result, path, diags, wo)) {
             return fail(kExitErrors);
         }
+        ++written;
         if (!o.quiet) {
             std::cerr << "ppfx: wrote " << path << " (" << width << "x" << height << ")\n";
         }
     }
     if ((sr->hdrImage() != nullptr || !aovs.empty()) && contextLost()) {
         return fail(kExitNoGpu);
+    }
+    if (stopped()) {
+        return stop.exitCode();
     }
     if (const deferred::RenderTarget* hdr = sr->hdrImage()) {
         image::Image rgba = deferred::readTextureRgba(hdr->texture.get(), width, height);
@@ -292,11 +312,15 @@ int runRender(const RenderOptions& o, const CommonOptions& common) {
         if (!image::writeImageAtomic(deferred::selectChannels(rgba, 0, 3), o.hdr, diags, wo)) {
             return fail(kExitErrors);
         }
+        ++written;
         if (!o.quiet) {
             std::cerr << "ppfx: wrote " << o.hdr << " (HDR, before EndHDR)\n";
         }
     }
     for (const Aov& a : aovs) {
+        if (stopped()) {
+            return stop.exitCode();
+        }
         const image::PixelType t = image::defaultOutputType(a.path, image::PixelType::F32);
         image::Image img = aovImage(*sr, *a.view, cam.zFar, t);
         image::WriteOptions wo;
@@ -305,6 +329,7 @@ int runRender(const RenderOptions& o, const CommonOptions& common) {
         if (!image::writeImageAtomic(deferred::convertForFile(img, t, false), a.path, diags, wo)) {
             return fail(kExitErrors);
         }
+        ++written;
         if (!o.quiet) {
             std::cerr << "ppfx: wrote " << a.path << " (" << a.view->name << ")\n";
         }

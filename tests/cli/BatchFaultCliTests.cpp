@@ -146,6 +146,18 @@ protected:
         }
         return writeFile(dir_ / name, text);
     }
+    // kKillImages megapixel PNGs in in/ and the list naming them, for the batches that are killed or stopped.
+    fs::path writeBigInputs(std::vector<std::string>& names) const {
+        std::vector<fs::path> inputs;
+        for (int i = 0; i < kKillImages; ++i) {
+            const fs::path p = dir_ / "in" / ("big" + std::to_string(10 + i) + ".png");
+            fs::create_directories(p.parent_path());
+            writePicture(p, makePicture(kKillWidth, kKillHeight, 3, static_cast<std::uint32_t>(100 + i)));
+            inputs.push_back(p);
+            names.push_back(p.filename().string());
+        }
+        return writeList("list.txt", inputs);
+    }
     fs::path dir_;
 };
 
@@ -415,16 +427,8 @@ TEST_F(BatchFaultTest, ResidentMemoryStaysFlatOverALongBatch) {
 TEST_F(BatchFaultTest, AKilledBatchLeavesOnlyCompleteOutputsAndSkipExistingResumesIt) {
     const auto started = Clock::now();
     constexpr int kImages = kKillImages;
-    std::vector<fs::path> inputs;
     std::vector<std::string> names;
-    for (int i = 0; i < kImages; ++i) {
-        const fs::path p = dir_ / "in" / ("big" + std::to_string(10 + i) + ".png");
-        fs::create_directories(p.parent_path());
-        writePicture(p, makePicture(kKillWidth, kKillHeight, 3, static_cast<std::uint32_t>(100 + i)));
-        inputs.push_back(p);
-        names.push_back(p.filename().string());
-    }
-    const fs::path list = writeList("list.txt", inputs);
+    const fs::path list = writeBigInputs(names);
     const std::vector<std::string> common = {"--input-list", list.string()};
     auto withOut = [&](const fs::path& out, std::vector<std::string> extra) {
         std::vector<std::string> a = common;
@@ -527,6 +531,106 @@ TEST_F(BatchFaultTest, AKilledBatchLeavesOnlyCompleteOutputsAndSkipExistingResum
         "and %zu temporary file(s) left; resume %.2f s for %zu; test %.2f s\n",
         kImages, kKillWidth, kKillHeight, fullSeconds, killedAfter, present.size(), leftover.size(),
         resumeSeconds, missing, secondsSince(started));
+}
+
+// Starts the big batch into out and sends signal once `written` outputs exist; the child is left running.
+// False (with the reason in `why`) when the batch ended first.
+bool signalWhenWritten(ChildProcess& child, const fs::path& out, std::size_t written, int signal,
+                       std::string& why) {
+    const auto giveUpAt = Clock::now() + std::chrono::seconds(60);
+    while (Clock::now() < giveUpAt && procStatusKiB(child.pid(), "VmRSS")) {
+        if (outputsIn(out).size() >= written) {
+            // One signal to ppfx alone: ChildProcess::kill also signals the process group, which would
+            // make it two, and the second kills.
+            ::kill(child.pid(), signal);
+            return true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    why = "the batch ended before it could be stopped";
+    return false;
+}
+
+// SIGTERM (as Ctrl-C, a cluster's preemption or systemd's stop) in the middle of a batch: the image being
+// worked on is finished, nothing more is started, exit 128 + 15, and the folder holds complete outputs only,
+// not even a temporary. --skip-existing then does the rest.
+TEST_F(BatchFaultTest, SigtermStopsABatchBetweenImagesLeavingOnlyCompleteOutputs) {
+    std::vector<std::string> names;
+    const fs::path list = writeBigInputs(names);
+    const fs::path out = dir_ / "out";
+    const std::vector<std::string> args = applyArgs({"--input-list", list.string(), "-o", out.string()});
+    const auto childStart = Clock::now();
+    ChildProcess child(ppfxBinary().string(), args, ProcessOptions{});
+    ASSERT_GT(child.pid(), 0);
+    std::string why;
+    const bool sent = signalWhenWritten(child, out, kKillImages / 4, SIGTERM, why);
+    const auto sentAt = Clock::now();
+    const ProcessResult r = child.wait();
+    const double stopSeconds = secondsSince(sentAt);
+    const std::string what = describe(args, r);
+    ASSERT_TRUE(sent) << why << "\n" << what;
+    ASSERT_EQ(r.signal, 0) << "killed instead of stopped\n" << what;
+    EXPECT_EQ(r.exitCode, 128 + SIGTERM) << what;
+    const std::vector<std::string> present = outputsIn(out);
+    ASSERT_GE(present.size(), static_cast<std::size_t>(kKillImages / 4)) << what;
+    ASSERT_LT(present.size(), names.size()) << "nothing left to resume\n" << what;
+    EXPECT_NE(r.err.find("stopped by SIGTERM: " + std::to_string(names.size() - present.size()) + " of " +
+                         std::to_string(names.size()) + " image(s) not started"),
+              std::string::npos)
+        << what;
+    EXPECT_EQ(count(r.err, "ppfx: wrote "), present.size()) << what;
+    EXPECT_EQ(temporariesIn(out), std::vector<std::string>{}) << what;
+    EXPECT_EQ(listDir(out).size(), present.size()) << what;
+    for (const std::string& n : present) {
+        Diagnostics diags;
+        const std::optional<image::Image> img = image::readImage((out / n).string(), diags);
+        ASSERT_TRUE(img.has_value()) << n << ": " << formatDiagnostics(diags);
+        EXPECT_FALSE(diags.hasErrors()) << n << ": " << formatDiagnostics(diags);
+        EXPECT_EQ(img->width, kKillWidth) << n;
+        EXPECT_EQ(img->height, kKillHeight) << n;
+    }
+
+    const std::vector<std::string> again =
+        applyArgs({"--input-list", list.string(), "-o", out.string(), "--skip-existing", "-q"});
+    const ProcessResult resumed = runPpfx(again);
+    ASSERT_EQ(resumed.exitCode, 0) << describe(again, resumed);
+    EXPECT_EQ(outputsIn(out), names);
+    EXPECT_EQ(temporariesIn(out), std::vector<std::string>{});
+    std::printf("[ measured ] SIGTERM after %zu of %d outputs (%.2f s in): exit %d %.3f s after the signal\n",
+                present.size(), kKillImages, std::chrono::duration<double>(sentAt - childStart).count(),
+                r.exitCode, stopSeconds);
+}
+
+// The stop handlers reset themselves: a second signal while the batch finishes its image kills at once, as a
+// user pressing Ctrl-C twice expects.
+TEST_F(BatchFaultTest, ASecondSignalKillsAtOnce) {
+    std::vector<std::string> names;
+    const fs::path list = writeBigInputs(names);
+    const fs::path out = dir_ / "out";
+    const std::vector<std::string> args = applyArgs({"--input-list", list.string(), "-o", out.string()});
+    ChildProcess child(ppfxBinary().string(), args, ProcessOptions{});
+    ASSERT_GT(child.pid(), 0);
+    std::string why;
+    const bool sent = signalWhenWritten(child, out, 1, SIGINT, why);
+    // Apart, so that the two are not merged into one pending signal.
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const bool aliveForSecond = sent && procStatusKiB(child.pid(), "VmRSS").has_value();
+    if (aliveForSecond) {
+        ::kill(child.pid(), SIGINT);
+    }
+    const ProcessResult r = child.wait();
+    const std::string what = describe(args, r);
+    ASSERT_TRUE(sent) << why << "\n" << what;
+    if (!aliveForSecond) {
+        GTEST_SKIP() << "the batch had stopped within 20 ms of the first signal (exit " << r.exitCode << ")";
+    }
+    EXPECT_EQ(r.signal, SIGINT) << what;
+    EXPECT_EQ(r.err.find("stopped by"), std::string::npos) << what;
+    // Killed or not, what carries an output's name is complete.
+    for (const std::string& n : outputsIn(out)) {
+        Diagnostics diags;
+        EXPECT_TRUE(image::readImage((out / n).string(), diags).has_value()) << n << formatDiagnostics(diags);
+    }
 }
 
 } // namespace

@@ -1,0 +1,67 @@
+#include "cli/StopSignals.h"
+
+#include <cassert>
+#include <cstring>
+
+namespace ppfx::cli {
+
+namespace {
+
+struct StopSignal {
+    int number;
+    const char* name;
+};
+constexpr StopSignal kSignals[3] = {{SIGINT, "SIGINT"}, {SIGTERM, "SIGTERM"}, {SIGHUP, "SIGHUP"}};
+
+// A signal handler may touch nothing but lock-free atomics and volatile sig_atomic_t: this is the one place
+// where ppfx keeps process-wide state, owned by the single live StopSignals.
+volatile std::sig_atomic_t g_received = 0;
+bool g_installed = false;
+
+extern "C" void onStopSignal(int signal) {
+    if (g_received == 0) {
+        g_received = signal;
+    }
+}
+
+} // namespace
+
+StopSignals::StopSignals() {
+    assert(!g_installed && "one StopSignals at a time");
+    g_installed = true;
+    g_received = 0;
+    struct sigaction action;
+    std::memset(&action, 0, sizeof action);
+    action.sa_handler = onStopSignal;
+    sigemptyset(&action.sa_mask);
+    // SA_RESETHAND: the second signal kills. SA_RESTART: reads and writes in progress carry on instead of
+    // failing with EINTR, so the image being written is finished, not reported as a write error.
+    action.sa_flags = SA_RESETHAND | SA_RESTART;
+    for (int i = 0; i < 3; ++i) {
+        ::sigaction(kSignals[i].number, nullptr, &previous_[i]);
+        // A signal the caller ignores (nohup's SIGHUP) stays ignored.
+        if (previous_[i].sa_handler != SIG_IGN) {
+            ::sigaction(kSignals[i].number, &action, nullptr);
+        }
+    }
+}
+
+StopSignals::~StopSignals() {
+    for (int i = 0; i < 3; ++i) {
+        ::sigaction(kSignals[i].number, &previous_[i], nullptr);
+    }
+    g_installed = false;
+}
+
+int StopSignals::received() const { return g_received; }
+
+std::string StopSignals::receivedName() const {
+    for (const StopSignal& s : kSignals) {
+        if (s.number == g_received) {
+            return s.name;
+        }
+    }
+    return g_received == 0 ? "" : "signal " + std::to_string(g_received);
+}
+
+} // namespace ppfx::cli
