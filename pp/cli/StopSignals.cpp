@@ -53,7 +53,9 @@ StopSignals::~StopSignals() {
     g_installed = false;
 }
 
-int StopSignals::received() const { return g_received; }
+int StopSignals::received() const {
+    return g_received;
+}
 
 std::string StopSignals::receivedName() const {
     for (const StopSignal& s : kSignals) {
