@@ -1,5 +1,6 @@
 // ppfx render SCENE.gltf -o OUT: a glTF scene through the deferred passes of a scene-renderer file, then
 // optionally through .pp chains, into an image file; optionally the HDR image and GBuffer views too.
+#include "cli/FramePattern.h"
 #include "cli/StopSignals.h"
 #include "cli/Support.h"
 #include "gpu/TextureReadback.h"
@@ -49,17 +50,6 @@ bool parseSize(const std::string& s, int& w, int& h) {
     char rest = 0;
     return std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &rest) == 3 && (x == 'x' || x == 'X') && w > 0 &&
            h > 0;
-}
-
-// The frame's file name: OUT itself, or OUT with a printf-style %d (e.g. frame-%04d.png) for every frame.
-std::string framePath(const std::string& pattern, int frame, bool& perFrame) {
-    perFrame = pattern.find('%') != std::string::npos;
-    if (!perFrame) {
-        return pattern;
-    }
-    std::vector<char> buf(pattern.size() + 32);
-    std::snprintf(buf.data(), buf.size(), pattern.c_str(), frame);
-    return buf.data();
 }
 
 bool checkOutput(const std::string& path, const std::string& scene, const char* what, Diagnostics& diags) {
@@ -127,6 +117,7 @@ int runRender(const RenderOptions& o, const CommonOptions& common) {
                     "'" + o.size + "' is not WIDTHxHEIGHT with positive numbers");
         return fail(kExitErrors);
     }
+    FramePattern outputFiles; // -o: one file, or a file per frame
     if (!o.planOnly) {
         if (o.output.empty()) {
             diags.error("PPR008", SourceLocation{"-o", 0, 0},
@@ -134,6 +125,13 @@ int runRender(const RenderOptions& o, const CommonOptions& common) {
             return fail(kExitUsage);
         }
         checkOutput(o.output, o.scene, "output", diags);
+        std::string why;
+        if (std::optional<FramePattern> p = FramePattern::parse(o.output, why)) {
+            outputFiles = *p;
+        } else {
+            diags.error("PPR008", SourceLocation{o.output, 0, 0},
+                        "bad output name '" + o.output + "': " + why);
+        }
         if (!o.hdr.empty()) {
             checkOutput(o.hdr, o.scene, "--hdr", diags);
             if (!image::fileSupportsType(o.hdr, image::PixelType::F32)) {
@@ -241,8 +239,6 @@ int runRender(const RenderOptions& o, const CommonOptions& common) {
         }
     }
     const deferred::CameraState cam = deferred::CameraState::from(*camera, *scene, aspect);
-    bool perFrame = false;
-    framePath(o.output, 0, perFrame);
     // A lost context reads back anything: nothing read after the loss is written.
     const auto contextLost = [&] {
         const std::string lost = context->lossReason();
@@ -271,7 +267,7 @@ int runRender(const RenderOptions& o, const CommonOptions& common) {
         ft.time = static_cast<double>(f) / o.fps;
         ft.seed = o.seed;
         sr->renderFrame(cam, ft);
-        if (!perFrame && f + 1 < o.frames) {
+        if (!outputFiles.perFrame() && f + 1 < o.frames) {
             continue; // only the last frame is written; the earlier ones run the eye adaptation
         }
         std::optional<image::Image> result;
@@ -287,8 +283,7 @@ int runRender(const RenderOptions& o, const CommonOptions& common) {
         if (!result) {
             return fail(kExitErrors);
         }
-        bool ignored = false;
-        const std::string path = framePath(o.output, f, ignored);
+        const std::string path = outputFiles.path(f);
         image::WriteOptions wo;
         wo.type = outType;
         if (!image::writeImageAtomic(*result, path, diags, wo)) {

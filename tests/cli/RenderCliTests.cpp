@@ -150,6 +150,18 @@ TEST(RenderCliTest, EyeAdaptationRunsOverFramesAndEveryFrameCanBeWritten) {
     EXPECT_EQ(listDir(dir), (std::vector<std::string>{"frame-00.png", "frame-01.png", "frame-02.png"}));
 }
 
+// The pattern is parsed by ppfx, not printf: %% is a percent sign, the width pads with blanks or zeros, and
+// anything else after a % is PPR008 (the corpus, render-output-pattern-*).
+TEST(RenderCliTest, TheOutputPatternTakesPercentSignsAndAWidth) {
+    const fs::path dir = scratchDir("render-pattern");
+    const std::string pattern = (dir / "100%%-%3d.png").string();
+    const std::vector<std::string> args = {
+        "render", scene("emissive-glow").string(), "-o", pattern, "--size", "32x18", "--frames", "2", "-q"};
+    const ProcessResult r = runPpfx(args);
+    ASSERT_EQ(r.exitCode, 0) << describe(args, r);
+    EXPECT_EQ(listDir(dir), (std::vector<std::string>{"100%-  0.png", "100%-  1.png"}));
+}
+
 TEST(RenderCliTest, AChainRunsAfterTheDeferredPasses) {
     const fs::path dir = scratchDir("render-chain");
     const fs::path plain = dir / "plain.png";
