@@ -68,13 +68,12 @@ void ChainSession::watch(const runtime::LoadedChain& chain) {
         add(p.material->shader.fragment);
         add(p.material->shader.vertex);
         // Includes live beside the shader or in the shader roots: watch those folders' shader files.
-        for (const fs::path dir : {fs::path(p.material->shader.fragment).parent_path()}) {
-            std::error_code ec;
-            for (const auto& e : fs::directory_iterator(dir, ec)) {
-                const std::string ext = e.path().extension().string();
-                if (ext == ".glsl" || ext == ".frag" || ext == ".vert") {
-                    add(e.path().string());
-                }
+        const fs::path shaderFolder = fs::path(p.material->shader.fragment).parent_path();
+        std::error_code ec;
+        for (const auto& e : fs::directory_iterator(shaderFolder, ec)) {
+            const std::string ext = e.path().extension().string();
+            if (ext == ".glsl" || ext == ".frag" || ext == ".vert") {
+                add(e.path().string());
             }
         }
     }

@@ -122,7 +122,8 @@ void registerOldFilm(runtime::Registries& r) {
                      {0},
                      "1 keeps Timer at 0 as the original did (no shudder, flicker or moving dust)"}},
                    {},
-                   [] { return std::make_unique<OldFilmController>(); }});
+                   [] { return std::make_unique<OldFilmController>(); },
+                   {}}); // no GPU hook
     r.textures.add({"OldFilmBlips", "dust specks on white, Size (default 128)", makeBlips});
     r.textures.add({"OldFilmScratches",
                     "vertical scratches on white, one row per ScratchPos, Size (default 256)",

@@ -350,8 +350,8 @@ TEST(AoPasses, StiffParametersStayFiniteAndInRange) {
     }
     const char* hdao[] = {
         "<Integer Name=\"NumberOfRingGathers\">50</Integer><Integer Name=\"NumberOfRings\">0</Integer>",
-        "<Float Name=\"AORejectRadius\">1e20</Float><Float Name=\"AOAcceptRadius\">-1e20</Float>"
-        "<Float Name=\"AcceptAngle\">-2</Float><Float Name=\"Contrast\">100</Float>",
+        ("<Float Name=\"AORejectRadius\">1e20</Float><Float Name=\"AOAcceptRadius\">-1e20</Float>"
+         "<Float Name=\"AcceptAngle\">-2</Float><Float Name=\"Contrast\">100</Float>"),
         "<Float Name=\"NormalScale\">1e30</Float><Float Name=\"SceneScale\">0</Float>"};
     for (const char* params : hdao) {
         auto f = render(scene, rendererText("HDAO", "", params));
