@@ -149,7 +149,7 @@ void reportWriteFailure(Diagnostics& diags, const std::string& path, const std::
 }
 
 std::uint64_t maxImageBytes(const ReadOptions& options) {
-    return options.maxImageBytes > 0 ? options.maxImageBytes : std::uint64_t{1} << 40;
+    return options.maxImageBytes > 0 ? options.maxImageBytes : kDefaultMaxImageBytes;
 }
 
 std::optional<Image> allocateForRead(const std::string& path, const ReadLayout& layout,

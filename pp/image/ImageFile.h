@@ -26,9 +26,9 @@ struct ReadOptions {
     // of the automatic rule "integer files are sRGB, float files are linear".
     bool invertEncodingGuess = false;
     // The largest image, in bytes of the decoded pixels, that a read allocates; a file whose header claims
-    // more is PPI003. 0: 1 TiB, the bound of what can be addressed. A corrupt header can claim any size and
-    // the pixels are allocated before they are decoded: the fuzzer (tests/fuzz) sets a small bound so that
-    // such a header costs it no memory.
+    // more is PPI003. 0: 16 GiB (codec::kDefaultMaxImageBytes), a 32768x32768 RGBA float image, the largest
+    // texture a GPU takes. A corrupt header can claim any size and the pixels are allocated before they are
+    // decoded: the fuzzer (tests/fuzz) sets a small bound so that such a header costs it no memory.
     std::uint64_t maxImageBytes = 0;
 };
 

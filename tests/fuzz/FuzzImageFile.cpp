@@ -48,7 +48,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     // A header may claim any size, and the pixels are allocated (and zeroed) before they are decoded: a small
-    // bound keeps such inputs from spending the run's time and memory (the files ppfx reads keep 1 TiB).
+    // bound keeps such inputs from spending the run's time and memory (the files ppfx reads keep 16 GiB).
     ppfx::image::ReadOptions options;
     options.maxImageBytes = std::uint64_t{16} << 20;
     ppfx::Diagnostics diags;

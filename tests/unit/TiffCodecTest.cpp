@@ -391,8 +391,8 @@ TEST(TiffCodecTest, CorruptDataNeverCrashes) {
 
 // The image fuzzer's input (tests/fuzz/corpus/image/regression-65025-samples.tif): an 8x28778 grey image
 // with 65024 extra samples, whose one strip would take 60 GB. Within a bound it is refused before anything is
-// allocated; without one, the strip is allocated unzeroed and the short data refused, neither crashing nor
-// touching 60 GB.
+// allocated, and so it is with the default bound (16 GiB); under a bound above 60 GB the strip is allocated
+// unzeroed and the short data refused (or the allocation refused), neither crashing nor touching 60 GB.
 TEST(TiffCodecTest, AStripBeyondTheBoundIsRefusedBeforeItIsAllocated) {
     const fs::path file = test::sourceDir() / "tests/fuzz/corpus/image/regression-65025-samples.tif";
     image::ReadOptions bounded;
@@ -401,8 +401,13 @@ TEST(TiffCodecTest, AStripBeyondTheBoundIsRefusedBeforeItIsAllocated) {
     EXPECT_FALSE(image::readImage(file.string(), small, bounded));
     EXPECT_TRUE(small.has("PPI003")) << describe(small);
     EXPECT_NE(describe(small).find("bytes in one strip or tile"), std::string::npos) << describe(small);
+    Diagnostics byDefault;
+    EXPECT_FALSE(image::readImage(file.string(), byDefault));
+    EXPECT_TRUE(byDefault.has("PPI003")) << describe(byDefault);
+    image::ReadOptions huge;
+    huge.maxImageBytes = std::uint64_t{1} << 40;
     Diagnostics unbounded;
-    EXPECT_FALSE(image::readImage(file.string(), unbounded));
+    EXPECT_FALSE(image::readImage(file.string(), unbounded, huge));
     EXPECT_TRUE(unbounded.has("PPI002") || unbounded.has("PPI001")) << describe(unbounded);
 }
 
