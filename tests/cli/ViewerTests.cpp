@@ -25,12 +25,6 @@ ProcessResult runViewer(const std::vector<std::string>& args, const fs::path& cw
     ProcessOptions po;
     po.workingDirectory = cwd.string();
     po.timeoutSeconds = 60.0;
-    if (kAddressSanitizer) {
-        // LeakSanitizer's tracer crashes in ppfx-view among the threads of Mesa's GLX path (the EndHDR effect,
-        // even with LP_NUM_THREADS=0): the viewer runs with AddressSanitizer and UBSan but without the leak check
-        // (docs/robustness.md, "Sanitizers"); the code it shares with ppfx is leak-checked in ppfx's runs.
-        po.extraEnvironment.push_back("ASAN_OPTIONS=detect_leaks=0:exitcode=86");
-    }
     return runProcess(kXvfbRun, all, po);
 }
 
