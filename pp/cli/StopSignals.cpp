@@ -1,5 +1,6 @@
 #include "cli/StopSignals.h"
 
+#include <atomic>
 #include <cassert>
 #include <cstring>
 
@@ -13,15 +14,17 @@ struct StopSignal {
 };
 constexpr StopSignal kSignals[3] = {{SIGINT, "SIGINT"}, {SIGTERM, "SIGTERM"}, {SIGHUP, "SIGHUP"}};
 
-// A signal handler may touch nothing but lock-free atomics and volatile sig_atomic_t: this is the one place
-// where ppfx keeps process-wide state, owned by the single live StopSignals.
-volatile std::sig_atomic_t g_received = 0;
+// A signal handler may touch nothing but lock-free atomics: this is the one place where ppfx keeps
+// process-wide state, owned by the single live StopSignals. An atomic rather than a volatile sig_atomic_t,
+// because the handler runs on whichever thread the signal lands on (the writer's, a decoder's) and the main
+// thread reads it.
+std::atomic<int> g_received{0};
+static_assert(std::atomic<int>::is_always_lock_free);
 bool g_installed = false;
 
 extern "C" void onStopSignal(int signal) {
-    if (g_received == 0) {
-        g_received = signal;
-    }
+    int none = 0;
+    g_received.compare_exchange_strong(none, signal);
 }
 
 } // namespace
@@ -63,7 +66,8 @@ std::string StopSignals::receivedName() const {
             return s.name;
         }
     }
-    return g_received == 0 ? "" : "signal " + std::to_string(g_received);
+    const int received = g_received;
+    return received == 0 ? "" : "signal " + std::to_string(received);
 }
 
 } // namespace ppfx::cli
