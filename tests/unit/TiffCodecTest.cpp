@@ -404,6 +404,10 @@ TEST(TiffCodecTest, AStripBeyondTheBoundIsRefusedBeforeItIsAllocated) {
     Diagnostics byDefault;
     EXPECT_FALSE(image::readImage(file.string(), byDefault));
     EXPECT_TRUE(byDefault.has("PPI003")) << describe(byDefault);
+    if (test::kAddressSanitizer) {
+        // AddressSanitizer's operator new cannot fail with bad_alloc: it aborts on 60 GB whatever its options.
+        return;
+    }
     image::ReadOptions huge;
     huge.maxImageBytes = std::uint64_t{1} << 40;
     Diagnostics unbounded;
