@@ -405,7 +405,8 @@ TEST(TiffCodecTest, AStripBeyondTheBoundIsRefusedBeforeItIsAllocated) {
     EXPECT_FALSE(image::readImage(file.string(), byDefault));
     EXPECT_TRUE(byDefault.has("PPI003")) << describe(byDefault);
     if (test::kAddressSanitizer) {
-        // AddressSanitizer's operator new cannot fail with bad_alloc: it aborts on 60 GB whatever its options.
+        // AddressSanitizer's operator new cannot fail with bad_alloc: it aborts on 60 GB whatever its
+        // options.
         return;
     }
     image::ReadOptions huge;
