@@ -98,8 +98,9 @@ struct ReadLayout {
 };
 
 // The default bound on what a read allocates: 16 GiB, a 32768x32768 RGBA float image, the largest texture any
-// current GPU takes (GL_MAX_TEXTURE_SIZE is 32768 on NVIDIA, AMD and Intel, 16384 on llvmpipe). A bigger
-// image could be read but never processed, and a corrupt header claiming more costs nothing.
+// current GPU takes (GL_MAX_TEXTURE_SIZE is 32768 on current NVIDIA GPUs, 16384 on most others and on
+// llvmpipe). A bigger image could be read but never processed, and a corrupt header claiming more costs
+// nothing.
 inline constexpr std::uint64_t kDefaultMaxImageBytes = std::uint64_t{16} << 30;
 
 // The most bytes of decoded pixels a read may allocate: ReadOptions::maxImageBytes, kDefaultMaxImageBytes
