@@ -2,10 +2,14 @@
 // written and finite, the plan report leaves out what a scene does not need, and bad input is rejected with
 // one clear diagnostic and no output.
 #include "CliSupport.h"
+#include "image/ImageFile.h"
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 namespace {
 
@@ -160,6 +164,48 @@ TEST(RenderCliTest, TheOutputPatternTakesPercentSignsAndAWidth) {
     const ProcessResult r = runPpfx(args);
     ASSERT_EQ(r.exitCode, 0) << describe(args, r);
     EXPECT_EQ(listDir(dir), (std::vector<std::string>{"100%-  0.png", "100%-  1.png"}));
+}
+
+// SIGTERM while a frame sequence is written: render stops between frames with exit 128 + 15; every file
+// written is complete and no temporary is left (cli/StopSignals.h).
+TEST(RenderCliTest, SigtermStopsAFrameSequenceBetweenFrames) {
+    const fs::path dir = scratchDir("render-stop");
+    const std::vector<std::string> args = {"render",   scene("emissive-glow").string(),
+                                           "-o",       (dir / "f-%03d.png").string(),
+                                           "--size",   "640x360",
+                                           "--frames", "100"};
+    ChildProcess child(ppfxBinary().string(), args, ProcessOptions{});
+    ASSERT_GT(child.pid(), 0);
+    bool sent = false;
+    const auto giveUpAt = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (!sent && std::chrono::steady_clock::now() < giveUpAt && procStatusKiB(child.pid(), "VmRSS")) {
+        if (listDir(dir).size() >= 3) {
+            ::kill(child.pid(),
+                   SIGTERM); // ppfx alone: ChildProcess::kill would send a second one to its group
+            sent = true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    const ProcessResult r = child.wait();
+    const std::string what = describe(args, r);
+    ASSERT_TRUE(sent) << "the render ended before it could be stopped\n" << what;
+    EXPECT_EQ(r.signal, 0) << what;
+    EXPECT_EQ(r.exitCode, 128 + SIGTERM) << what;
+    const std::vector<std::string> files = listDir(dir);
+    ASSERT_GE(files.size(), 3u) << what;
+    EXPECT_LT(files.size(), 100u) << what;
+    EXPECT_NE(r.err.find("stopped by SIGTERM after " + std::to_string(files.size()) + " file(s) written"),
+              std::string::npos)
+        << what;
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        char name[16];
+        std::snprintf(name, sizeof name, "f-%03zu.png", i);
+        ASSERT_EQ(files[i], name) << "frames are written in order, without gaps or temporaries";
+        Diagnostics diags;
+        const std::optional<image::Image> img = image::readImage((dir / name).string(), diags);
+        ASSERT_TRUE(img.has_value()) << name << ": " << formatDiagnostics(diags);
+        EXPECT_EQ(img->width, 640) << name;
+    }
 }
 
 TEST(RenderCliTest, AChainRunsAfterTheDeferredPasses) {
