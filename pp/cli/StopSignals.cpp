@@ -61,13 +61,13 @@ int StopSignals::received() const {
 }
 
 std::string StopSignals::receivedName() const {
+    const int number = g_received;
     for (const StopSignal& s : kSignals) {
-        if (s.number == g_received) {
+        if (s.number == number) {
             return s.name;
         }
     }
-    const int received = g_received;
-    return received == 0 ? "" : "signal " + std::to_string(received);
+    return number == 0 ? "" : "signal " + std::to_string(number);
 }
 
 } // namespace ppfx::cli

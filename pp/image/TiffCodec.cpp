@@ -37,8 +37,9 @@ int onWarning(TIFF* /*tif*/, void* /*user*/, const char* /*module*/, const char*
 
 class Options {
 public:
-    // maxAlloc, when not 0: the largest single allocation libtiff may make (its own buffers and tables, which
-    // a header sizes as it likes).
+    // maxAlloc: the largest single allocation libtiff may make (its own buffers and tables, which a header
+    // sizes as it likes), the read's maxImageBytes; 0 (writes, whose sizes are ours) leaves libtiff's
+    // default.
     explicit Options(TiffMessages& messages, std::uint64_t maxAlloc = 0) : options_(TIFFOpenOptionsAlloc()) {
         TIFFOpenOptionsSetErrorHandlerExtR(options_, onError, &messages);
         TIFFOpenOptionsSetWarningHandlerExtR(options_, onWarning, &messages);
@@ -342,7 +343,7 @@ bool TiffCodec::matches(const unsigned char* head, std::size_t size) {
 std::optional<Image> TiffCodec::read(const InputFile& in, Diagnostics& diags,
                                      const ReadOptions& options) const {
     TiffMessages messages;
-    const Options opts(messages, options.maxImageBytes);
+    const Options opts(messages, maxImageBytes(options));
     MemoryHandle memory{in.bytes.data(), in.bytes.size(), 0};
     // Read-only files are "mapped" through memoryMap: libtiff decodes straight from the buffer.
     TiffHandle tif(TIFFClientOpenExt(in.path.c_str(), "r", &memory, memoryRead, refuseWrite, memorySeek,
