@@ -16,11 +16,36 @@ fs::file_time_type timeOf(const std::string& path) {
 
 } // namespace
 
-ChainSession::ChainSession(std::vector<std::string> chainFiles, std::vector<runtime::ParamOverride> overrides,
-                           format::SearchPaths paths, const runtime::Registries& registries,
-                           std::uint64_t seed)
-    : chainFiles_(std::move(chainFiles)), overrides_(std::move(overrides)), paths_(std::move(paths)),
+ChainSession::ChainSession(std::vector<std::string> chainFiles, Tuning tuning, format::SearchPaths paths,
+                           const runtime::Registries& registries, std::uint64_t seed)
+    : chainFiles_(std::move(chainFiles)), tuning_(std::move(tuning)), paths_(std::move(paths)),
       registries_(registries), seed_(seed) {}
+
+std::optional<runtime::LoadedChain> ChainSession::loadTuned(Diagnostics& diags) const {
+    std::optional<runtime::LoadedChain> chain =
+        runtime::loadChains(chainFiles_, paths_, registries_, tuning_.overrides, diags);
+    if (chain) {
+        Tuning edits = tuning_; // dropping edits that no longer fit is load()'s business
+        edits.applyEdits(*chain);
+    }
+    return chain;
+}
+
+bool ChainSession::addOverride(const runtime::ParamOverride& o, Diagnostics& diags) {
+    tuning_.overrides.push_back(o);
+    if (chainFiles_.empty() || !load(diags)) {
+        tuning_.overrides.pop_back();
+        return false;
+    }
+    return true;
+}
+
+void ChainSession::edit(int pass, const std::string& name, std::vector<double> values) {
+    if (instance_ != nullptr && static_cast<std::size_t>(pass) < instance_->chain().passes.size()) {
+        instance_->chain().passes[static_cast<std::size_t>(pass)].params.setFloats(name, values);
+    }
+    tuning_.edits[{pass, name}] = std::move(values);
+}
 
 bool ChainSession::build(int width, int height, image::Encoding encoding) {
     width_ = width;
@@ -41,10 +66,11 @@ bool ChainSession::load(Diagnostics& diags) {
         watched_.try_emplace(f, timeOf(f));
     }
     std::optional<runtime::LoadedChain> chain =
-        runtime::loadChains(chainFiles_, paths_, registries_, overrides_, diags);
+        runtime::loadChains(chainFiles_, paths_, registries_, tuning_.overrides, diags);
     if (!chain) {
         return false;
     }
+    tuning_.applyEdits(*chain);
     watch(*chain);
     std::unique_ptr<runtime::ChainInstance> inst =
         runtime::ChainInstance::create(std::move(*chain), registries_, paths_, seed_, diags);

@@ -1,7 +1,8 @@
 // One chain on one input image, as the viewer keeps it: loaded, instantiated and prepared through the same
 // engine path as `ppfx apply`, watching every file it was built from (chains, materials, shaders and the
 // folders of their includes). A change on disk reloads; a reload that fails keeps the last good chain running
-// and holds the diagnostics for the overlay until the files are fixed.
+// and holds the diagnostics for the overlay until the files are fixed. What is tuned in the window (Tuning.h)
+// is applied at every load.
 #pragma once
 
 #include "base/Diagnostic.h"
@@ -9,6 +10,7 @@
 #include "image/Image.h"
 #include "runtime/ChainInstance.h"
 #include "runtime/Registries.h"
+#include "viewer/Tuning.h"
 
 #include <filesystem>
 #include <map>
@@ -21,8 +23,8 @@ namespace ppfx::viewer {
 
 class ChainSession {
 public:
-    ChainSession(std::vector<std::string> chainFiles, std::vector<runtime::ParamOverride> overrides,
-                 format::SearchPaths paths, const runtime::Registries& registries, std::uint64_t seed);
+    ChainSession(std::vector<std::string> chainFiles, Tuning tuning, format::SearchPaths paths,
+                 const runtime::Registries& registries, std::uint64_t seed);
 
     // Builds for an input of this size and encoding. Returns false when even the first build failed.
     bool build(int width, int height, image::Encoding encoding);
@@ -30,6 +32,17 @@ public:
     bool reloadIfChanged();
 
     [[nodiscard]] runtime::ChainInstance* instance() const { return instance_.get(); }
+    // The chain as the files, the overrides and the edits give it, without an instance: what a screenshot
+    // plans for its file (the window's instance is planned for the screen).
+    [[nodiscard]] std::optional<runtime::LoadedChain> loadTuned(Diagnostics& diags) const;
+    // A `set`: kept after the others and the chain reloaded with it, as `ppfx apply --set` loads it (a class
+    // attribute reaches the passes through the class's pushes). False, changing nothing, when it does not
+    // load.
+    bool addOverride(const runtime::ParamOverride& o, Diagnostics& diags);
+    // A widget edit of one pass parameter, shown at once and kept through reloads until it is saved.
+    void edit(int pass, const std::string& name, std::vector<double> values);
+    void forgetEdit(const EditKey& key) { tuning_.edits.erase(key); }
+    [[nodiscard]] const Tuning& tuning() const { return tuning_; }
     // The problems of the last failed (re)load; empty once a load succeeds.
     [[nodiscard]] const std::string& errors() const { return errors_; }
     [[nodiscard]] int reloads() const { return reloads_; }
@@ -42,7 +55,7 @@ private:
     void watch(const runtime::LoadedChain& chain);
 
     std::vector<std::string> chainFiles_;
-    std::vector<runtime::ParamOverride> overrides_;
+    Tuning tuning_;
     format::SearchPaths paths_;
     const runtime::Registries& registries_;
     std::uint64_t seed_;

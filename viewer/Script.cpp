@@ -14,10 +14,10 @@ std::optional<std::vector<ScriptCommand>> readScript(const std::string& path, Di
     }
     // verb -> (min, max) argument count
     static const std::map<std::string, std::pair<int, int>> verbs = {
-        {"frames", {1, 1}},       {"screenshot", {1, 1}}, {"copy", {2, 2}}, {"wait-reload", {0, 1}},
-        {"status", {1, 1}},       {"probe", {3, 3}},      {"set", {1, 1}},  {"quit", {0, 0}},
-        {"gbuffer-view", {1, 1}}, {"pass", {2, 2}},       {"edit", {1, 1}}, {"save", {0, 0}},
-        {"bypass", {2, 2}},       {"drop", {1, 1}},
+        {"frames", {1, 1}},       {"screenshot", {1, 1}}, {"copy", {2, 2}},   {"wait-reload", {0, 1}},
+        {"status", {1, 1}},       {"probe", {3, 3}},      {"set", {1, 1}},    {"quit", {0, 0}},
+        {"gbuffer-view", {1, 1}}, {"pass", {2, 2}},       {"edit", {1, 1}},   {"save", {0, 0}},
+        {"bypass", {2, 2}},       {"drop", {1, 1}},       {"layout", {1, 1}}, {"resize", {2, 2}},
     };
     std::vector<ScriptCommand> out;
     std::string text;

@@ -11,6 +11,9 @@
 #include "image/ImageFile.h"
 #include "shader/ShaderSource.h"
 #include "viewer/ChainSession.h"
+#include "viewer/ControllerSaver.h"
+#include "viewer/PanelLayout.h"
+#include "viewer/PanelMeter.h"
 #include "viewer/ParameterSaver.h"
 #include "viewer/SceneSource.h"
 #include "viewer/Script.h"
@@ -32,6 +35,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <thread>
+#include <tuple>
 
 namespace ppfx::viewer {
 
@@ -72,6 +76,18 @@ private:
     void renderChain();
     void drawView();
     void drawUi();
+    // Panels: placed by PanelLayout, measured by meter_ (their records of this frame are in panels_).
+    bool beginPanel(const char* name, const PanelRect& r, bool* open = nullptr, ImGuiWindowFlags flags = 0);
+    void endPanel();
+    void text(const std::string& line); // a measured line of text
+    [[nodiscard]] PanelLayout layoutPanels() const;
+    void measureNeeds();
+    void drawChainPanel(const PanelRect& r);
+    void drawPass(runtime::ChainInstance& inst, const plan::Step& st);
+    void drawProbePanel(const PanelRect& r);
+    [[nodiscard]] std::string messages() const; // the overlay's text: reload, drop and save problems
+    bool writeLayout(const std::string& path, Diagnostics& diags);
+    bool resize(int width, int height, const SourceLocation& where, Diagnostics& diags);
     bool screenshot(const std::string& path, Diagnostics& diags);
     bool runScript(Diagnostics& diags);
     void frame(); // one window frame: chain, view, UI, swap
@@ -96,7 +112,7 @@ private:
     GLuint sceneTex_ = 0;
     [[nodiscard]] GLuint inputTexture() const { return scene_ ? sceneTex_ : inputTex_.get(); }
     [[nodiscard]] bool isScene() const;
-    void drawSceneUi();
+    void drawSceneUi(const PanelRect& r);
     void orbitInput();
     GLuint output_ = 0;
     std::optional<gpu::Program> view_;
@@ -113,9 +129,14 @@ private:
     int probeX_ = -1, probeY_ = -1;
     std::map<int, bool> keys_;
     bool dragging_ = false;
-    std::set<std::pair<int, std::string>> dirty_; // (pass, parameter) edited since the last save
-    std::set<int> bypassed_;                      // passes switched off in the panel
-    bool saveEdits(Diagnostics& diags);
+    std::set<int> bypassed_; // passes switched off in the panel
+    std::string saveErrors_; // why the last Save could not save some values (PPR012)
+    bool saveEdits();
+    PanelMeter meter_;
+    std::vector<PanelRecord> panels_;
+    // Estimates for the first frame; then what the panels asked for in the frame before.
+    PanelNeeds needs_{360.0f, 110.0f, 300.0f, 300.0f, 120.0f, 320.0f, 220.0f};
+    std::array<float, 2> leftWants_{360.0f, 0.0f}; // Chain's and Probe's widths: one column holds both
     bool orbiting_ = false;
     glm::dvec2 lastCursor_{0.0};
 };
@@ -236,131 +257,234 @@ void Viewer::drawView() {
     }
 }
 
+bool Viewer::beginPanel(const char* name, const PanelRect& r, bool* open, ImGuiWindowFlags flags) {
+    ImGui::SetNextWindowPos(ImVec2(r.x, r.y), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(r.w, r.h), ImGuiCond_Always);
+    const bool shown = ImGui::Begin(name, open,
+                                    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                        ImGuiWindowFlags_NoSavedSettings | flags);
+    meter_.begin(name);
+    return shown;
+}
+
+void Viewer::endPanel() {
+    panels_.push_back(meter_.end());
+    ImGui::End();
+}
+
+void Viewer::text(const std::string& line) {
+    ImGui::TextUnformatted(line.c_str());
+    meter_.text(line);
+}
+
+std::string Viewer::messages() const {
+    std::string m;
+    if (!session_->errors().empty()) {
+        m += "Reload failed, showing the last good chain:\n" + session_->errors();
+    }
+    if (!dropErrors_.empty()) {
+        m += "Could not open the dropped file:\n" + dropErrors_;
+    }
+    if (!saveErrors_.empty()) {
+        m += "Not saved:\n" + saveErrors_;
+    }
+    return m;
+}
+
+// The panels' places follow from the window's size and from what their contents asked for in the frame
+// before (PanelLayout.h); the first frame uses estimates.
+PanelLayout Viewer::layoutPanels() const {
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    PanelNeeds needs = needs_;
+    needs.sceneHeight = scene_ ? needs_.sceneHeight : 0.0f;
+    needs.messagesHeight = messages().empty() ? 0.0f : needs_.messagesHeight;
+    needs.helpHeight = showHelp_ ? needs_.helpHeight : 0.0f;
+    return PanelLayout::compute(display.x, display.y, needs);
+}
+
+void Viewer::measureNeeds() {
+    for (const PanelRecord& r : panels_) {
+        if (r.name == "Chain" || r.name == "Probe") {
+            leftWants_[r.name == "Chain" ? 0 : 1] = r.wantWidth;
+            if (r.name == "Probe") {
+                needs_.probeHeight = r.wantHeight;
+            }
+        } else if (r.name == "Scene") {
+            needs_.sceneWidth = r.wantWidth;
+            needs_.sceneHeight = r.wantHeight;
+        } else if (r.name == "Messages") {
+            needs_.messagesHeight = r.wantHeight;
+        } else if (r.name == "Keys") {
+            needs_.helpWidth = r.wantWidth;
+            needs_.helpHeight = r.wantHeight;
+        }
+    }
+    needs_.leftWidth = std::max(leftWants_[0], leftWants_[1]);
+}
+
 void Viewer::drawUi() {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
+    const PanelLayout layout = layoutPanels();
+    panels_.clear();
+    drawChainPanel(layout.chain);
+    drawProbePanel(layout.probe);
+    if (scene_) {
+        drawSceneUi(layout.scene);
+    }
+    if (const std::string m = messages(); !m.empty()) {
+        ImGui::SetNextWindowBgAlpha(0.85f);
+        beginPanel("Messages", layout.messages);
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
+        ImGui::TextWrapped("%s", m.c_str()); // wrapped: never cut off
+        ImGui::PopStyleColor();
+        endPanel();
+    }
+    if (showHelp_) {
+        beginPanel("Keys", layout.help, &showHelp_);
+        for (const char* line : {"F1 this help", "Space play/pause", "Right step one frame",
+                                 "Left back one frame", "+/- zoom (nearest texels when magnified)", "0 fit",
+                                 "arrows with Shift: pan", "S toggle the before/after split", "Esc quit"}) {
+            text(line);
+        }
+        endPanel();
+    }
+    measureNeeds();
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+void Viewer::drawChainPanel(const PanelRect& r) {
     runtime::ChainInstance* inst = session_->instance();
-    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(360, 420), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Chain");
-    ImGui::Text("%s", inputPath_.c_str());
-    ImGui::Text("frame %lld (t = %.3f s), render %.2f ms", frame_, static_cast<double>(frame_) / o_.fps,
-                renderMs_);
+    beginPanel("Chain", r);
+    // Widgets end where the widest label begins, so every label fits whatever width the panel gets.
+    std::vector<std::string> labels = {"frame", "split", "enabled"};
+    if (inst != nullptr) {
+        for (const runtime::LoadedPass& lp : inst->chain().passes) {
+            for (const auto& [name, value] : lp.params.all()) {
+                labels.push_back(name);
+            }
+        }
+    }
+    ImGui::PushItemWidth(-PanelMeter::labelRoom(labels));
+    text(fs::path(inputPath_).filename().string());
+    char line[96];
+    std::snprintf(line, sizeof line, "frame %lld, t = %.3f s", frame_, static_cast<double>(frame_) / o_.fps);
+    text(line);
+    std::snprintf(line, sizeof line, "render %.2f ms", renderMs_);
+    text(line);
     if (ImGui::Button(playing_ ? "Pause" : "Play")) {
         playing_ = !playing_;
     }
+    meter_.button("Pause");
     ImGui::SameLine();
     if (ImGui::Button("Step")) {
         ++frame_;
     }
+    meter_.button("Step");
     int f = static_cast<int>(frame_);
     if (ImGui::SliderInt("frame", &f, 0, 1000)) {
         frame_ = f;
     }
+    meter_.labelled("frame", 120.0f);
     ImGui::SliderFloat("split", &split_, 0.0f, 1.0f);
+    meter_.labelled("split", 120.0f);
     if (inst != nullptr) {
-        runtime::LoadedChain& chain = inst->chain();
         for (const plan::Step& st : inst->plan().steps) {
-            if (st.kind != plan::StepKind::Pass) {
-                continue;
+            if (st.kind == plan::StepKind::Pass) {
+                drawPass(*inst, st);
             }
-            runtime::LoadedPass& lp = chain.passes[static_cast<std::size_t>(st.pass)];
-            const std::size_t si = static_cast<std::size_t>(&st - inst->plan().steps.data());
-            const double ms = si < inst->stepMilliseconds().size() ? inst->stepMilliseconds()[si] : 0.0;
-            char timing[32];
-            std::snprintf(timing, sizeof timing, "  %.2f ms", ms);
-            const std::string header = std::to_string(st.pass) + " " + lp.name() + "  " +
-                                       std::to_string(st.width) + "x" + std::to_string(st.height) + " " +
-                                       format::textureFormatName(st.format) + timing + "###pass" +
-                                       std::to_string(st.pass);
-            if (!ImGui::CollapsingHeader(header.c_str())) {
-                continue;
-            }
-            ImGui::PushID(st.pass);
-            bool on = bypassed_.count(st.pass) == 0;
-            if (ImGui::Checkbox("enabled", &on)) {
-                if (on) {
-                    bypassed_.erase(st.pass);
-                } else {
-                    bypassed_.insert(st.pass);
-                }
-            }
-            for (const auto& [name, value] : lp.params.all()) {
-                const int n = format::componentCount(value.type);
-                if (value.type == format::ParamType::Texture || n > 4 || format::isIntegerType(value.type)) {
-                    continue;
-                }
-                float v[4] = {0, 0, 0, 0};
-                for (int k = 0; k < n; ++k) {
-                    v[k] = static_cast<float>(value.values[static_cast<std::size_t>(k)]);
-                }
-                // The material's Min/Max/Step annotations, when it has them, shape the widget.
-                const format::ParameterDef* def = lp.material->find(name);
-                float lo = 0.0f;
-                float hi = 0.0f;
-                float speed = 0.01f;
-                if (def != nullptr && def->minValue && def->maxValue) {
-                    lo = static_cast<float>(*def->minValue);
-                    hi = static_cast<float>(*def->maxValue);
-                    speed = (hi - lo) / 200.0f;
-                }
-                if (def != nullptr && def->step) {
-                    speed = static_cast<float>(*def->step);
-                }
-                if (ImGui::DragScalarN(name.c_str(), ImGuiDataType_Float, v, n, speed,
-                                       lo < hi ? &lo : nullptr, lo < hi ? &hi : nullptr)) {
-                    lp.params.setFloats(name, std::vector<double>(v, v + n));
-                    dirty_.insert({st.pass, name});
-                }
-            }
-            const bool passDirty =
-                std::any_of(dirty_.begin(), dirty_.end(), [&](const auto& d) { return d.first == st.pass; });
-            if (passDirty && ImGui::Button("Save to file")) {
-                Diagnostics diags;
-                if (!saveEdits(diags)) {
-                    std::cerr << formatDiagnostics(diags);
-                }
-            }
-            ImGui::PopID();
         }
     }
-    ImGui::End();
-    if (probeX_ >= 0) {
-        ImGui::Begin("Probe");
-        ImGui::Text("pixel %d, %d", probeX_, probeY_);
-        ImGui::Text("in  %.6g %.6g %.6g %.6g%s", probeIn_[0], probeIn_[1], probeIn_[2], probeIn_[3],
-                    finiteAll(probeIn_) ? "" : "  NaN/Inf!");
-        ImGui::Text("out %.6g %.6g %.6g %.6g%s", probeOut_[0], probeOut_[1], probeOut_[2], probeOut_[3],
-                    finiteAll(probeOut_) ? "" : "  NaN/Inf!");
-        ImGui::End();
+    ImGui::PopItemWidth();
+    endPanel();
+}
+
+void Viewer::drawPass(runtime::ChainInstance& inst, const plan::Step& st) {
+    runtime::LoadedPass& lp = inst.chain().passes[static_cast<std::size_t>(st.pass)];
+    const std::size_t si = static_cast<std::size_t>(&st - inst.plan().steps.data());
+    const double ms = si < inst.stepMilliseconds().size() ? inst.stepMilliseconds()[si] : 0.0;
+    char timing[32];
+    std::snprintf(timing, sizeof timing, "  %.2f ms", ms);
+    const std::string header =
+        std::to_string(st.pass) + " " + lp.name() + timing + "###pass" + std::to_string(st.pass);
+    const bool open = ImGui::CollapsingHeader(header.c_str());
+    meter_.header(header);
+    if (!open) {
+        return;
     }
-    if (!dropErrors_.empty()) {
-        ImGui::SetNextWindowPos(ImVec2(8, 640), ImGuiCond_Always);
-        ImGui::Begin("Could not open the dropped file", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-        ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "%s", dropErrors_.c_str());
-        ImGui::End();
+    ImGui::PushID(st.pass);
+    text(std::to_string(st.width) + "x" + std::to_string(st.height) + " " +
+         format::textureFormatName(st.format));
+    bool on = bypassed_.count(st.pass) == 0;
+    if (ImGui::Checkbox("enabled", &on)) {
+        if (on) {
+            bypassed_.erase(st.pass);
+        } else {
+            bypassed_.insert(st.pass);
+        }
     }
-    if (!session_->errors().empty()) {
-        // The broken file's diagnostics; the picture is still the last good chain's.
-        ImGui::SetNextWindowPos(ImVec2(8, 440), ImGuiCond_Always);
-        ImGui::SetNextWindowBgAlpha(0.85f);
-        ImGui::Begin("Errors (showing the last good chain)", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-        ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.4f, 1.0f), "%s", session_->errors().c_str());
-        ImGui::End();
+    meter_.labelled("enabled", 0.0f);
+    for (const auto& [name, value] : lp.params.all()) {
+        const int n = format::componentCount(value.type);
+        if (value.type == format::ParamType::Texture || n > 4 || format::isIntegerType(value.type)) {
+            continue;
+        }
+        float v[4] = {0, 0, 0, 0};
+        for (int k = 0; k < n; ++k) {
+            v[k] = static_cast<float>(value.values[static_cast<std::size_t>(k)]);
+        }
+        // The material's Min/Max/Step annotations, when it has them, shape the widget.
+        const format::ParameterDef* def = lp.material->find(name);
+        float lo = 0.0f;
+        float hi = 0.0f;
+        float speed = 0.01f;
+        if (def != nullptr && def->minValue && def->maxValue) {
+            lo = static_cast<float>(*def->minValue);
+            hi = static_cast<float>(*def->maxValue);
+            speed = (hi - lo) / 200.0f;
+        }
+        if (def != nullptr && def->step) {
+            speed = static_cast<float>(*def->step);
+        }
+        const bool changed = ImGui::DragScalarN(name.c_str(), ImGuiDataType_Float, v, n, speed,
+                                                lo < hi ? &lo : nullptr, lo < hi ? &hi : nullptr);
+        meter_.labelled(name, 48.0f * static_cast<float>(n));
+        if (changed) {
+            session_->edit(st.pass, name, std::vector<double>(v, v + n));
+        }
     }
-    if (showHelp_) {
-        ImGui::Begin("Keys", &showHelp_, ImGuiWindowFlags_AlwaysAutoResize);
-        ImGui::TextUnformatted("F1 this help\nSpace play/pause\nRight step one frame\nLeft back one frame\n"
-                               "+/- zoom (nearest texels when magnified)\n0 fit\narrows with Shift: pan\n"
-                               "S toggle the before/after split\nEsc quit");
-        ImGui::End();
+    const bool passEdited = std::any_of(session_->tuning().edits.begin(), session_->tuning().edits.end(),
+                                        [&](const auto& e) { return e.first.first == st.pass; });
+    if (passEdited) {
+        if (ImGui::Button("Save to file")) {
+            saveEdits();
+        }
+        meter_.button("Save to file");
     }
-    if (scene_) {
-        drawSceneUi();
+    ImGui::PopID();
+}
+
+void Viewer::drawProbePanel(const PanelRect& r) {
+    beginPanel("Probe", r);
+    if (probeX_ < 0) {
+        text("move the cursor over the image");
+    } else {
+        char line[128];
+        std::snprintf(line, sizeof line, "pixel %d, %d", probeX_, probeY_);
+        text(line);
+        std::snprintf(line, sizeof line, "in  %.6g %.6g %.6g %.6g", probeIn_[0], probeIn_[1], probeIn_[2],
+                      probeIn_[3]);
+        text(line);
+        std::snprintf(line, sizeof line, "out %.6g %.6g %.6g %.6g", probeOut_[0], probeOut_[1], probeOut_[2],
+                      probeOut_[3]);
+        text(line);
+        if (!finiteAll(probeIn_) || !finiteAll(probeOut_)) {
+            text(std::string("NaN/Inf in the ") + (finiteAll(probeIn_) ? "output" : "input") + "!");
+        }
     }
-    ImGui::Render();
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    endPanel();
 }
 
 // Files dropped onto the window: chains are appended, an image or a scene replaces the input. What cannot be
@@ -410,30 +534,69 @@ bool Viewer::openInput(const std::string& path, Diagnostics& diags) {
 }
 
 void Viewer::rebuildSession() {
-    session_ = std::make_unique<ChainSession>(chains_, overrides_, paths_, registries_, o_.seed);
+    // What was tuned (the script's `set`, unsaved edits) stays; passes keep their indices when a chain is
+    // appended.
+    Tuning tuning = session_ ? session_->tuning() : Tuning{overrides_, {}};
+    session_ = std::make_unique<ChainSession>(chains_, std::move(tuning), paths_, registries_, o_.seed);
     session_->build(input_.width, input_.height, input_.encoding); // a failure shows in the overlay
 }
 
-// Writes every edited value back into the element it came from (ParameterSaver.h). The watcher then reloads
-// the changed files, which now hold the tuned values.
-bool Viewer::saveEdits(Diagnostics& diags) {
+// Writes every edited value where it comes from: the element that set it (ParameterSaver.h) or, for a value a
+// class pushes, the class's attribute in the .pp (ControllerSaver.h). What cannot be saved is reported in the
+// overlay and stays tuned. The watcher then reloads the changed files, which now hold the tuned values.
+bool Viewer::saveEdits() {
+    saveErrors_.clear();
     runtime::ChainInstance* inst = session_->instance();
     if (inst == nullptr) {
         return true;
     }
-    bool ok = true;
-    for (const auto& [pass, name] : dirty_) {
-        const runtime::ParamValue* v = inst->chain().passes[static_cast<std::size_t>(pass)].params.find(name);
-        ok = v != nullptr && saveParameter(name, *v, diags) && ok;
+    const runtime::LoadedChain& chain = inst->chain();
+    Diagnostics diags;
+    std::vector<EditKey> held;
+    std::map<int, std::vector<EditKey>> pushed; // by controller
+    for (const auto& [key, values] : session_->tuning().edits) {
+        const auto pass = static_cast<std::size_t>(key.first);
+        const runtime::ParamValue* v =
+            pass < chain.passes.size() ? chain.passes[pass].params.find(key.second) : nullptr;
+        if (v != nullptr && v->pushedBy >= 0) {
+            pushed[v->pushedBy].push_back(key);
+        } else if (v != nullptr && saveParameter(key.second, *v, diags)) {
+            held.push_back(key);
+        }
     }
-    dirty_.clear();
-    return ok;
+    // Classes lower in a file first: an element added to one moves the lines below it, not those above.
+    std::vector<int> order;
+    for (const auto& [k, edits] : pushed) {
+        order.push_back(k);
+    }
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+        const SourceLocation& x = chain.controllers[static_cast<std::size_t>(a)].location;
+        const SourceLocation& y = chain.controllers[static_cast<std::size_t>(b)].location;
+        return std::tie(x.file, y.line) < std::tie(y.file, x.line);
+    });
+    const ControllerSaver saver(chain);
+    for (int k : order) {
+        const std::vector<EditKey> saved = saver.save(k, pushed[k], diags);
+        held.insert(held.end(), saved.begin(), saved.end());
+    }
+    for (const EditKey& key : held) {
+        session_->forgetEdit(key);
+    }
+    saveErrors_ = formatDiagnostics(diags);
+    if (!saveErrors_.empty()) {
+        std::cerr << saveErrors_;
+    }
+    return !diags.hasErrors();
 }
 
-void Viewer::drawSceneUi() {
-    ImGui::SetNextWindowPos(ImVec2(380, 8), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Scene");
-    ImGui::TextUnformatted("right drag: orbit, wheel: distance");
+void Viewer::drawSceneUi(const PanelRect& r) {
+    beginPanel("Scene", r);
+    std::vector<std::string> labels = {"GBuffer view"};
+    for (const deferred::RendererPassDef& p : scene_->definition().passes) {
+        labels.push_back(p.type->name);
+    }
+    ImGui::PushItemWidth(-PanelMeter::labelRoom(labels));
+    text("right drag: orbit, wheel: distance");
     bool changed = false;
     for (deferred::RendererPassDef& p : scene_->definition().passes) {
         if (p.type->name == "GBufferDebug") {
@@ -444,9 +607,12 @@ void Viewer::drawSceneUi() {
             p.enabled = on;
             changed = true;
         }
+        meter_.labelled(p.type->name, 0.0f);
     }
     const std::string current = scene_->debugView().empty() ? "image" : scene_->debugView();
-    if (ImGui::BeginCombo("GBuffer view", current.c_str())) {
+    const bool open = ImGui::BeginCombo("GBuffer view", current.c_str());
+    meter_.labelled("GBuffer view", 120.0f);
+    if (open) {
         if (ImGui::Selectable("image", scene_->debugView().empty())) {
             scene_->setDebugView("");
             changed = true;
@@ -460,9 +626,12 @@ void Viewer::drawSceneUi() {
         ImGui::EndCombo();
     }
     for (const deferred::PassTiming& t : scene_->renderer().timings()) {
-        ImGui::Text("%-12s %.2f ms", t.type.c_str(), t.milliseconds);
+        char line[64];
+        std::snprintf(line, sizeof line, "%-12s %.2f ms", t.type.c_str(), t.milliseconds);
+        text(line);
     }
-    ImGui::End();
+    ImGui::PopItemWidth();
+    endPanel();
     if (changed) {
         Diagnostics diags;
         if (!scene_->apply(diags)) {
@@ -592,8 +761,8 @@ bool Viewer::screenshot(const std::string& path, Diagnostics& diags) {
         wo.type = sceneType;
         return image::writeImageAtomic(out, path, diags, wo);
     }
-    std::optional<runtime::LoadedChain> chain =
-        runtime::loadChains(session_->chainFiles(), paths_, registries_, overrides_, diags);
+    // The chain as tuned (the script's `set` and the edits), planned for the file as `ppfx apply` plans it.
+    std::optional<runtime::LoadedChain> chain = session_->loadTuned(diags);
     if (!chain) {
         return false;
     }
@@ -617,6 +786,57 @@ bool Viewer::screenshot(const std::string& path, Diagnostics& diags) {
     image::WriteOptions wo;
     wo.type = outType;
     return image::writeImageAtomic(*out, path, diags, wo);
+}
+
+// The panels' rectangles and the labels cut off, as JSON. Two frames first: the layout follows what the
+// contents asked for in the frame before.
+bool Viewer::writeLayout(const std::string& path, Diagnostics& diags) {
+    frame();
+    frame();
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    nlohmann::json panels = nlohmann::json::array();
+    bool clipped = false;
+    for (const PanelRecord& r : panels_) {
+        panels.push_back({{"name", r.name},
+                          {"x", r.x},
+                          {"y", r.y},
+                          {"width", r.w},
+                          {"height", r.h},
+                          {"clippedLabels", r.clipped}});
+        clipped = clipped || !r.clipped.empty();
+    }
+    const nlohmann::json j{
+        {"window", {display.x, display.y}}, {"panels", panels}, {"anyLabelClipped", clipped}};
+    std::ofstream out(path);
+    out << j.dump(2) << "\n";
+    if (!out) {
+        diags.error("PPR011", SourceLocation{path, 0, 0}, "cannot write the layout");
+        return false;
+    }
+    return true;
+}
+
+// Resizes the window as a user would, and renders until the window system has done it.
+bool Viewer::resize(int width, int height, const SourceLocation& where, Diagnostics& diags) {
+    if (width <= 0 || height <= 0) {
+        diags.error("PPR011", where, "resize takes a positive width and height");
+        return false;
+    }
+    glfwSetWindowSize(window_, width, height);
+    const double start = glfwGetTime();
+    int w = 0;
+    int h = 0;
+    do {
+        frame();
+        glfwGetWindowSize(window_, &w, &h);
+    } while ((w != width || h != height) && glfwGetTime() - start < 2.0);
+    if (w != width || h != height) {
+        diags.error("PPR011", where,
+                    "the window system kept the window at " + std::to_string(w) + "x" + std::to_string(h));
+        return false;
+    }
+    frame();
+    return true;
 }
 
 bool Viewer::runScript(Diagnostics& diags) {
@@ -663,6 +883,8 @@ bool Viewer::runScript(Diagnostics& diags) {
                              {"reloads", session_->reloads()},
                              {"failedReloads", session_->failedReloads()},
                              {"overlay", session_->errors()},
+                             {"saveErrors", saveErrors_},
+                             {"unsavedEdits", session_->tuning().edits.size()},
                              {"watched", session_->watchedFiles()}};
             std::ofstream(c.args[0]) << j.dump(2) << "\n";
         } else if (c.verb == "probe") {
@@ -694,8 +916,8 @@ bool Viewer::runScript(Diagnostics& diags) {
         } else if (c.verb == "set") {
             runtime::ParamOverride po;
             std::string problem;
-            if (!runtime::parseOverride(c.args[0], po, problem) || session_->instance() == nullptr ||
-                !runtime::applyOverride(session_->instance()->chain(), po, diags)) {
+            // As one more --set: the chain reloads with it, so a class attribute reaches the passes too.
+            if (!runtime::parseOverride(c.args[0], po, problem) || !session_->addOverride(po, diags)) {
                 diags.error("PPR011", where, problem.empty() ? "the override did not apply" : problem);
                 return false;
             }
@@ -751,8 +973,7 @@ bool Viewer::runScript(Diagnostics& diags) {
                 diags.error("PPR011", where, "no such parameter, or a bad value: " + problem);
                 return false;
             }
-            inst->chain().passes[pass].params.setFloats(name, values); // keeps the value's origin
-            dirty_.insert({static_cast<int>(pass), name});
+            session_->edit(static_cast<int>(pass), name, values); // keeps the value's origin and pushedBy
             frame();
         } else if (c.verb == "drop") {
             onDrop({c.args[0]});
@@ -769,7 +990,13 @@ bool Viewer::runScript(Diagnostics& diags) {
             }
             frame();
         } else if (c.verb == "save") {
-            if (!saveEdits(diags)) {
+            saveEdits(); // what cannot be saved is in the overlay (status: saveErrors), as in the window
+        } else if (c.verb == "layout") {
+            if (!writeLayout(c.args[0], diags)) {
+                return false;
+            }
+        } else if (c.verb == "resize") {
+            if (!resize(std::atoi(c.args[0].c_str()), std::atoi(c.args[1].c_str()), where, diags)) {
                 return false;
             }
         } else if (c.verb == "quit") {
@@ -834,7 +1061,8 @@ int Viewer::run() {
         } else {
             inputTex_ = gpu::uploadImage(input_);
         }
-        session_ = std::make_unique<ChainSession>(chains_, overrides_, paths_, registries_, o_.seed);
+        session_ =
+            std::make_unique<ChainSession>(chains_, Tuning{overrides_, {}}, paths_, registries_, o_.seed);
         const bool built = rc == 0 && session_->build(input_.width, input_.height, input_.encoding);
         if (rc != 0) {
             // the scene did not load: reported above
@@ -875,8 +1103,8 @@ int Viewer::run() {
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
     // Everything of ours is gone now: the leak check runs here, before the window system's teardown. Mesa's
-    // GLX driver leaks 112 bytes in glfwTerminate and unloads itself, which leaves nothing to name in a report
-    // or in a suppression (docs/robustness.md, "Sanitizers").
+    // GLX driver leaks 112 bytes in glfwTerminate and unloads itself, which leaves nothing to name in a
+    // report or in a suppression (docs/robustness.md, "Sanitizers").
     ppfx::checkLeaksBeforeExit();
     glfwDestroyWindow(window_);
     glfwTerminate();

@@ -42,14 +42,23 @@ ControllerScope LoadedChain::scopeOf(const LoadedController& c) {
 }
 
 void configureControllers(LoadedChain& chain) {
-    for (const LoadedController& c : chain.controllers) {
+    for (std::size_t k = 0; k < chain.controllers.size(); ++k) {
+        const LoadedController& c = chain.controllers[k];
         const ControllerScope scope = chain.scopeOf(c);
+        // Every value this controller sets records it (ParamValue::pushedBy), also one equal to what was
+        // there.
+        for (ParameterBlock* p : scope.passes) {
+            p->markPushes(static_cast<int>(k));
+        }
         for (std::size_t i = 0; i < scope.passes.size(); ++i) {
             const bool last = i + 1 == scope.passes.size();
             scope.setPass(i, "EffectWeight", {last ? c.attributes.scalar("EffectWeight", 1.0) : 1.0});
         }
         if (c.info != nullptr && c.info->configure) {
             c.info->configure(c.attributes, scope);
+        }
+        for (ParameterBlock* p : scope.passes) {
+            p->markPushes(-1);
         }
     }
 }
@@ -239,6 +248,7 @@ std::optional<LoadedChain> loadChains(const std::vector<std::string>& chainFiles
             lc.info = registries.classes.find(cd.className);
             lc.firstPass = firstPass;
             lc.passCount = chainPasses;
+            lc.pass = cd.pass;
             lc.location = cd.location;
             if (lc.info == nullptr) {
                 continue; // reported by the parser

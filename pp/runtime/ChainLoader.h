@@ -32,6 +32,7 @@ struct LoadedController {
     ParameterBlock attributes;
     int firstPass = 0; // its chain's passes: [firstPass, firstPass + passCount) of LoadedChain::passes
     int passCount = 0;
+    int pass = -1; // ControllerDef::pass: the Pass (in its chain) naming the class; -1 for a <Controller>
     SourceLocation location;
 };
 
@@ -47,8 +48,8 @@ struct LoadedChain {
 };
 
 // The static part of every controller: the EffectWeight rule (1 on every pass but the chain's last, which
-// gets the controller's EffectWeight), then the class's own pushes. loadChains calls it; call it again after
-// changing attributes (the viewer does).
+// gets the controller's EffectWeight), then the class's own pushes. Every value a controller sets records the
+// controller's index (ParamValue::pushedBy). loadChains calls it; call it again after changing attributes.
 void configureControllers(LoadedChain& chain);
 
 // A --set override: TARGET.PARAM=VALUE where TARGET is a material stem (every pass of that material), a

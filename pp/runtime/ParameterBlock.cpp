@@ -30,6 +30,9 @@ void ParameterBlock::setFloats(const std::string& name, std::vector<double> valu
     auto it = values_.find(name);
     if (it != values_.end()) {
         it->second.values = std::move(values);
+        if (pushing_ >= 0) {
+            it->second.pushedBy = pushing_;
+        }
         return;
     }
     static constexpr format::ParamType kTypes[] = {format::ParamType::Float, format::ParamType::Float2,
@@ -38,6 +41,7 @@ void ParameterBlock::setFloats(const std::string& name, std::vector<double> valu
     ParamValue v;
     v.type = n >= 1 && n <= 4 ? kTypes[n - 1] : format::ParamType::Float4x4;
     v.values = std::move(values);
+    v.pushedBy = pushing_;
     values_[name] = std::move(v);
 }
 
