@@ -7,6 +7,7 @@
 #include "accuracy/PendingFile.h"
 #include "accuracy/ReportWriter.h"
 #include "accuracy/WorkPrecisionPlot.h"
+#include "cli/SizeOption.h"
 #include "cli/Support.h"
 #include "effects/DeferredClasses.h"
 #include "image/ImageFile.h"
@@ -14,7 +15,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <thread>
@@ -24,6 +24,9 @@ namespace fs = std::filesystem;
 namespace ppfx::cli {
 
 namespace {
+
+// GL_MAX_TEXTURE_SIZE is at least this on every OpenGL 4.5 driver.
+constexpr int kMaxWorkingSide = 16384;
 
 struct AccuracyOptions {
     std::string effectsDir;
@@ -86,14 +89,19 @@ int runAccuracy(const AccuracyOptions& o, const CommonOptions& common) {
         printDiagnostics(diags);
         return code;
     };
-    int width = 0;
-    int height = 0;
-    char x = 0;
-    if (std::sscanf(o.size.c_str(), "%d%c%d", &width, &x, &height) != 3 || (x != 'x' && x != 'X') ||
-        width < 1 || height < 1 || width > 16384 || height > 16384) {
-        diags.error("PPR008", SourceLocation{"--size", 0, 0},
-                    "expected WIDTHxHEIGHT (1 to 16384 each), got '" + o.size + "'");
-        return fail(kExitUsage);
+    const std::optional<ImageSize> size = readSizeOption(o.size, diags);
+    if (!size) {
+        return fail(kExitErrors);
+    }
+    const int width = size->width;
+    const int height = size->height;
+    // Every input is scaled to this size on the CPU before there is a context to ask, so the bound is the
+    // texture size every OpenGL 4.5 driver must offer.
+    if (width > kMaxWorkingSide || height > kMaxWorkingSide) {
+        diags.error("PPR006", SourceLocation{"--size", 0, 0},
+                    "the working size " + o.size + " is larger than " + std::to_string(kMaxWorkingSide) +
+                        ", the texture size every OpenGL 4.5 GPU offers");
+        return fail(kExitErrors);
     }
     if (!o.plot.empty() && fs::path(o.plot).extension() != ".png") {
         diags.error("PPI005", SourceLocation{o.plot, 0, 0}, "the plot is written as PNG: name it FILE.png");

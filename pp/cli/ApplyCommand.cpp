@@ -411,9 +411,12 @@ Command addApplyCommand(CLI::App& root, CommonOptions& common) {
     cmd->add_option(
         "--set", o->sets,
         "override a parameter: MATERIAL.PARAM=VALUE, PASSINDEX.PARAM=VALUE or CLASS.ATTRIBUTE=VALUE");
-    cmd->add_option("--time", o->time, "clock time in seconds for animated effects (default 0)");
-    cmd->add_option("--frame", o->frame, "frame number; the time becomes FRAME/FPS")
-        ->check(CLI::NonNegativeNumber);
+    CLI::Option* time =
+        cmd->add_option("--time", o->time, "clock time in seconds for animated effects (default 0)");
+    // Both name the clock: rather than let one win unseen, giving both is a usage error (exit 2).
+    cmd->add_option("--frame", o->frame, "frame number; the time becomes FRAME/FPS (not with --time)")
+        ->check(CLI::NonNegativeNumber)
+        ->excludes(time);
     cmd->add_option("--fps", o->fps, "frames per second of the clock (default 25)")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--seed", o->seed, "seed of procedural textures and random parameters (default 0)");

@@ -1,6 +1,7 @@
 // ppfx explain CHAIN.pp [--size WxH] [--json]: the resolved chain, step by step: material, shader, defines,
 // target size and format, bound inputs, and the parameter values after kernels and TargetDimension are
 // filled.
+#include "cli/SizeOption.h"
 #include "cli/Support.h"
 #include "gpu/ImageTransfer.h"
 #include "image/ImageFile.h"
@@ -102,14 +103,13 @@ std::string stepRef(int step) {
 
 int runExplain(const ExplainOptions& o, const CommonOptions& common) {
     Diagnostics diags;
-    int w = 0;
-    int h = 0;
-    char x = 0;
-    if (std::sscanf(o.size.c_str(), "%d%c%d", &w, &x, &h) != 3 || (x != 'x' && x != 'X') || w < 1 || h < 1) {
-        diags.error("PPR008", SourceLocation{"--size", 0, 0}, "expected WIDTHxHEIGHT, got '" + o.size + "'");
+    const std::optional<ImageSize> size = readSizeOption(o.size, diags);
+    if (!size) {
         printDiagnostics(diags);
-        return kExitUsage;
+        return kExitErrors;
     }
+    int w = size->width;
+    int h = size->height;
     std::vector<runtime::ParamOverride> overrides = parseOverrides(o.sets, diags);
     const format::SearchPaths paths = searchPaths(common);
     const runtime::Registries registries = builtinRegistries();

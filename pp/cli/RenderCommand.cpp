@@ -1,6 +1,7 @@
 // ppfx render SCENE.gltf -o OUT: a glTF scene through the deferred passes of a scene-renderer file, then
 // optionally through .pp chains, into an image file; optionally the HDR image and GBuffer views too.
 #include "cli/FramePattern.h"
+#include "cli/SizeOption.h"
 #include "cli/StopSignals.h"
 #include "cli/Support.h"
 #include "gpu/TextureReadback.h"
@@ -12,7 +13,6 @@
 #include "scene/SceneLoader.h"
 
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 
 namespace ppfx::cli {
@@ -26,7 +26,7 @@ struct RenderOptions {
     std::string output;
     std::string hdr;
     std::vector<std::string> aovs;
-    std::string size;
+    std::string size = "1280x720";
     int camera = -1;
     int frames = 1;
     double fps = 25.0;
@@ -44,13 +44,6 @@ struct Aov {
     const deferred::GBufferView* view;
     std::string path;
 };
-
-bool parseSize(const std::string& s, int& w, int& h) {
-    char x = 0;
-    char rest = 0;
-    return std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &rest) == 3 && (x == 'x' || x == 'X') && w > 0 &&
-           h > 0;
-}
 
 bool checkOutput(const std::string& path, const std::string& scene, const char* what, Diagnostics& diags) {
     const SourceLocation loc{path, 0, 0};
@@ -110,19 +103,18 @@ int runRender(const RenderOptions& o, const CommonOptions& common) {
         printDiagnostics(diags);
         return code;
     };
-    int width = 1280;
-    int height = 720;
-    if (!o.size.empty() && !parseSize(o.size, width, height)) {
-        diags.error("PPR008", SourceLocation{"--size", 0, 0},
-                    "'" + o.size + "' is not WIDTHxHEIGHT with positive numbers");
+    const std::optional<ImageSize> size = readSizeOption(o.size, diags);
+    if (!size) {
         return fail(kExitErrors);
     }
+    const int width = size->width;
+    const int height = size->height;
     FramePattern outputFiles; // -o: one file, or a file per frame
     if (!o.planOnly) {
         if (o.output.empty()) {
             diags.error("PPR008", SourceLocation{"-o", 0, 0},
                         "an output file is required (-o OUT), unless --plan-only");
-            return fail(kExitUsage);
+            return fail(kExitErrors); // a diagnostic, so exit 1 as every one (docs/cli.md)
         }
         checkOutput(o.output, o.scene, "output", diags);
         std::string why;

@@ -58,12 +58,14 @@ TEST(UsageTest, BadCommandLinesAreUsageErrors) {
     }
 }
 
-TEST(UsageTest, BadExplainSizeIsAUsageError) {
+// A bad size is a diagnostic like any error in the inputs, exit 1 (tests/cli/OptionRulesCliTests.cpp has the
+// rule in every command).
+TEST(UsageTest, BadExplainSizeIsPPR008) {
     const std::string chain = (sourceDir() / "effects" / "Inverse.pp").string();
     for (const char* size : {"64", "64x", "x32", "0x32", "64y32", "-4x4"}) {
         const std::vector<std::string> args = {"explain", chain, "--size", size, "--no-gpu"};
         const ProcessResult r = runPpfx(args);
-        EXPECT_EQ(r.exitCode, 2) << describe(args, r);
+        EXPECT_EQ(r.exitCode, 1) << describe(args, r);
         EXPECT_NE(r.err.find("PPR008"), std::string::npos) << describe(args, r);
     }
 }

@@ -2,6 +2,7 @@
 # process. Included by tests/CMakeLists.txt (so CMAKE_CURRENT_SOURCE_DIR is tests/).
 #   ppfx_cli_gl_tests   apply, check --compile, explain, accuracy with a GL context   labels "cli;gl"
 #   ppfx_cli_cpu_tests  usage, check, explain --no-gpu, no-GPU exit codes    labels "cli;cpu"
+#   ppfx_cli_options_tests  --help against the docs, --size, --time/--frame  labels "cli;cpu"
 set(PPFX_CLI_TEST_DIR ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 set(PPFX_CLI_COMMON_SOURCES
   ${PPFX_CLI_TEST_DIR}/RunProcess.cpp
@@ -38,6 +39,12 @@ ppfx_add_cli_test_executable(ppfx_cli_gl_tests "cli;gl" CliGlTests.cpp EffectLib
 target_compile_definitions(ppfx_cli_gl_tests PRIVATE PPFX_MAKE_SCENES="$<TARGET_FILE:ppfx-make-scenes>")
 add_dependencies(ppfx_cli_gl_tests ppfx-make-scenes)
 ppfx_add_cli_test_executable(ppfx_cli_cpu_tests "cli;cpu" CliCpuTests.cpp)
+# What every program takes and what the docs say of it: each --help option in its doc's section, one rule
+# for --size, --time against --frame. No GL context; the viewer only reads its options.
+ppfx_add_cli_test_executable(ppfx_cli_options_tests "cli;cpu" HelpDocsTests.cpp OptionRulesCliTests.cpp)
+target_compile_definitions(ppfx_cli_options_tests PRIVATE PPFX_VIEWER="$<TARGET_FILE:ppfx-view>"
+  PPFX_MAKE_SCENES="$<TARGET_FILE:ppfx-make-scenes>")
+add_dependencies(ppfx_cli_options_tests ppfx-view ppfx-make-scenes)
 
 # The viewer under xvfb-run, in its scripted mode: labels "viewer;gl".
 ppfx_add_cli_test_executable(ppfx_viewer_tests "viewer;gl" ViewerTests.cpp)
