@@ -1,6 +1,9 @@
 // ppfx-view under xvfb-run, driven by its scripted mode: the screenshot equals `ppfx apply`'s output, a
 // material edited on disk shows in the next frames, a broken one keeps the last good image and shows its
-// diagnostic in the overlay, and the pixel probe reports the known values of known pixels (NaN flagged).
+// diagnostic in the overlay, and the pixel probe reports the known values of known pixels (NaN flagged);
+// tuned values are saved where they come from (a class's pushes into its <Controller>) or the overlay says
+// why not, screenshots show what `set` and `edit` tuned, and the panels are laid out without overlap at any
+// size.
 #include "CliSupport.h"
 #include "image/Colour.h"
 #include "image/ImageFile.h"
@@ -10,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <set>
 
 namespace {
 
@@ -302,6 +306,189 @@ TEST(ViewerTest, TunedValuesAreSavedIntoTheirElementsAndTheRestOfTheFileStays) {
     EXPECT_GE(saved["reloads"].get<int>(), 1);
     EXPECT_EQ(readJson(dir / "reloaded.json")["output"], readJson(dir / "edited.json")["output"])
         << "the reloaded files hold the tuned values";
+}
+
+// `ppfx apply CHAIN -i sample.png -o OUT` with these --set values, for the comparisons below.
+fs::path applied(const fs::path& dir, const std::string& name, const fs::path& chain,
+                 const std::vector<std::string>& sets) {
+    const fs::path out = dir / (name + ".png");
+    std::vector<std::string> args = {"apply", chain.string(), "-i", (testDataDir() / "sample.png").string(),
+                                     "-o",    out.string(),   "-q"};
+    for (const std::string& s : sets) {
+        args.insert(args.end(), {"--set", s});
+    }
+    const ProcessResult a = runPpfx(args);
+    EXPECT_EQ(a.exitCode, 0) << a.err;
+    return out;
+}
+
+TEST(ViewerTest, AValueAClassPushesIsSavedIntoItsControllerElementAndTheReloadUsesIt) {
+    REQUIRE_XVFB();
+    const fs::path dir = scratchDir("viewer-save-controller");
+    // The class pushes Toned, LightColor and (into the chain's last pass) EffectWeight at every load: they
+    // are saved into <Controller>, Toned's element changed in place, the other two added after it.
+    const std::string pp = "<?xml version=\"1.0\"?>\n<PostProcess Version=\"1\">\n"
+                           "  <General TextureFormat=\"R8G8B8\" />\n"
+                           "  <Controller Class=\"PostProcessSepia\">\n"
+                           "    <Float Name=\"Toned\">0.8</Float>\n"
+                           "  </Controller>\n"
+                           "  <Pass Material=\"PostProcess/ColorSepia.mat\" />\n</PostProcess>\n";
+    writeFile(dir / "original.pp", pp);
+    writeFile(dir / "c.pp", pp);
+    // The shipped form: a self-closing <Controller> gets its first child.
+    writeFile(dir / "shipped.pp", *fileBytes(effect("Sepia.pp")));
+    writeFile(dir / "s.txt", "edit 0.Toned=0.5\nedit 0.LightColor=1,0.8,0.6\nedit 0.EffectWeight=0.75\n"
+                             "screenshot edited.png\nsave\nwait-reload\nstatus saved.json\n"
+                             "screenshot reloaded.png\n");
+    const ProcessResult r =
+        runViewer({(testDataDir() / "sample.png").string(), "c.pp", "--script", "s.txt"}, dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::string expect = pp;
+    expect.replace(expect.find(">0.8<"), 5, ">0.5<");
+    expect.insert(expect.find("  </Controller>"), "    <Float Name=\"EffectWeight\">0.75</Float>\n"
+                                                  "    <Float3 Name=\"LightColor\">1 0.8 0.6</Float3>\n");
+    EXPECT_EQ(*fileBytes(dir / "c.pp"), expect);
+    const nlohmann::json saved = readJson(dir / "saved.json");
+    EXPECT_EQ(saved["saveErrors"], "");
+    EXPECT_EQ(saved["unsavedEdits"], 0);
+    EXPECT_EQ(saved["failedReloads"], 0);
+    EXPECT_GE(saved["reloads"].get<int>(), 1);
+    const fs::path ref = applied(dir, "apply-set", dir / "original.pp",
+                                 {"PostProcessSepia.Toned=0.5", "PostProcessSepia.LightColor=1,0.8,0.6",
+                                  "PostProcessSepia.EffectWeight=0.75"});
+    EXPECT_TRUE(samePixels(dir / "edited.png", ref));
+    EXPECT_TRUE(samePixels(dir / "reloaded.png", ref)) << "the reloaded chain gets the tuned values";
+    EXPECT_FALSE(samePixels(ref, applied(dir, "apply-plain", dir / "original.pp", {})));
+
+    writeFile(dir / "s2.txt", "edit 0.Toned=0.25\nsave\nwait-reload\nscreenshot shipped.png\n");
+    const ProcessResult r2 =
+        runViewer({(testDataDir() / "sample.png").string(), "shipped.pp", "--script", "s2.txt"}, dir);
+    ASSERT_EQ(r2.exitCode, 0) << r2.err;
+    std::string shipped = *fileBytes(effect("Sepia.pp"));
+    const std::string tag = "<Controller Class=\"PostProcessSepia\" />";
+    ASSERT_NE(shipped.find(tag), std::string::npos);
+    shipped.replace(shipped.find(tag), tag.size(),
+                    "<Controller Class=\"PostProcessSepia\">\n    <Float Name=\"Toned\">0.25</Float>\n"
+                    "  </Controller>");
+    EXPECT_EQ(*fileBytes(dir / "shipped.pp"), shipped);
+    EXPECT_TRUE(samePixels(dir / "shipped.png", applied(dir, "apply-shipped", effect("Sepia.pp"),
+                                                        {"PostProcessSepia.Toned=0.25"})));
+}
+
+TEST(ViewerTest, AValueNoAttributeExpressesIsNotSavedAndTheOverlaySaysWhy) {
+    REQUIRE_XVFB();
+    const fs::path dir = scratchDir("viewer-save-refused");
+    for (const char* e : {"Bloom.pp", "OldFilm.pp", "Sepia.pp"}) {
+        writeFile(dir / e, *fileBytes(effect(e)));
+    }
+    std::vector<std::pair<fs::path, std::string>> materials; // the library's: a wrong save would change them
+    for (const char* m :
+         {"ColorDownFilter8.mat", "ColorBrightPass.mat", "ColorOldFilm.mat", "ColorSepia.mat"}) {
+        const fs::path p = sourceDir() / "materials/PostProcess" / m;
+        materials.emplace_back(p, *fileBytes(p));
+    }
+    // Passes 0-6 are Bloom's, 7 OldFilm's: ScaleX is derived (1/Strength), pass 1's EffectWeight is the
+    // EffectWeight rule's fixed 1, and OldFilm is named by Pass Class, which has no element for attributes.
+    writeFile(dir / "s.txt", "edit 0.ScaleX=0.25\nedit 1.EffectWeight=0.5\nedit 7.EffectWeight=0.5\nsave\n"
+                             "status refused.json\n");
+    const ProcessResult r = runViewer(
+        {(testDataDir() / "sample.png").string(), "Bloom.pp", "OldFilm.pp", "--script", "s.txt"}, dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json j = readJson(dir / "refused.json");
+    const std::string why = j["saveErrors"].get<std::string>();
+    EXPECT_NE(why.find("Bloom.pp:4:3: error[PPR012]: cannot save 'ScaleX' of pass 0"), std::string::npos)
+        << why;
+    EXPECT_NE(why.find("derives it from its attribute(s) Strength"), std::string::npos) << why;
+    EXPECT_NE(why.find("'EffectWeight' of pass 1 (ColorBrightPass)"), std::string::npos) << why;
+    EXPECT_NE(why.find("the EffectWeight rule"), std::string::npos) << why;
+    EXPECT_NE(why.find("OldFilm.pp:4:3: error[PPR012]"), std::string::npos) << why;
+    EXPECT_NE(why.find("<Pass Class=\"PostProcessOldFilm\">"), std::string::npos) << why;
+    EXPECT_EQ(j["unsavedEdits"], 3) << "what was not saved stays tuned";
+    EXPECT_EQ(*fileBytes(dir / "Bloom.pp"), *fileBytes(effect("Bloom.pp")));
+    EXPECT_EQ(*fileBytes(dir / "OldFilm.pp"), *fileBytes(effect("OldFilm.pp")));
+
+    // An attribute given by --set wins over the file at every load: saving it there would change nothing.
+    writeFile(dir / "s2.txt", "edit 0.Toned=0.5\nsave\nstatus cli.json\n");
+    const ProcessResult r2 = runViewer({(testDataDir() / "sample.png").string(), "Sepia.pp", "--set",
+                                        "PostProcessSepia.Toned=0.3", "--script", "s2.txt"},
+                                       dir);
+    ASSERT_EQ(r2.exitCode, 0) << r2.err;
+    const std::string cli = readJson(dir / "cli.json")["saveErrors"].get<std::string>();
+    EXPECT_NE(cli.find("given by --set PostProcessSepia.Toned"), std::string::npos) << cli;
+    EXPECT_EQ(*fileBytes(dir / "Sepia.pp"), *fileBytes(effect("Sepia.pp")));
+    for (const auto& [path, bytes] : materials) {
+        EXPECT_EQ(*fileBytes(path), bytes) << path;
+    }
+}
+
+TEST(ViewerTest, AScreenshotShowsWhatSetAndEditTuned) {
+    REQUIRE_XVFB();
+    const fs::path dir = scratchDir("viewer-shot-tuned");
+    // A class attribute by `set` (it reaches the pass through the class's push), then a pass parameter by
+    // `edit` (as a widget): each screenshot is `ppfx apply` with the same --set.
+    writeFile(dir / "s.txt", "screenshot plain.png\nset PostProcessSepia.Toned=0.5\nscreenshot set.png\n"
+                             "edit 0.Toned=0.25\nscreenshot edited.png\n");
+    const ProcessResult r = runViewer(
+        {(testDataDir() / "sample.png").string(), effect("Sepia.pp").string(), "--script", "s.txt"}, dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const fs::path plain = applied(dir, "apply-plain", effect("Sepia.pp"), {});
+    EXPECT_TRUE(samePixels(dir / "plain.png", plain));
+    EXPECT_TRUE(samePixels(dir / "set.png",
+                           applied(dir, "apply-set", effect("Sepia.pp"), {"PostProcessSepia.Toned=0.5"})));
+    EXPECT_TRUE(
+        samePixels(dir / "edited.png", applied(dir, "apply-edit", effect("Sepia.pp"),
+                                               {"PostProcessSepia.Toned=0.5", "ColorSepia.Toned=0.25"})));
+    EXPECT_FALSE(samePixels(dir / "set.png", plain));
+    EXPECT_FALSE(samePixels(dir / "edited.png", plain));
+    EXPECT_FALSE(samePixels(dir / "edited.png", dir / "set.png"));
+}
+
+bool overlap(const nlohmann::json& a, const nlohmann::json& b) {
+    auto v = [](const nlohmann::json& p, const char* k) { return p[k].get<double>(); };
+    return v(a, "x") < v(b, "x") + v(b, "width") && v(b, "x") < v(a, "x") + v(a, "width") &&
+           v(a, "y") < v(b, "y") + v(b, "height") && v(b, "y") < v(a, "y") + v(a, "height");
+}
+
+void expectTidy(const nlohmann::json& layout, int width, int height, const std::string& what) {
+    EXPECT_EQ(layout["window"], nlohmann::json::array({width, height})) << what;
+    const nlohmann::json& panels = layout["panels"];
+    for (std::size_t i = 0; i < panels.size(); ++i) {
+        const nlohmann::json& p = panels[i];
+        const std::string name = what + " " + p["name"].get<std::string>();
+        EXPECT_GT(p["width"].get<double>(), 0.0) << name;
+        EXPECT_GT(p["height"].get<double>(), 0.0) << name;
+        EXPECT_GE(p["x"].get<double>(), 0.0) << name;
+        EXPECT_GE(p["y"].get<double>(), 0.0) << name;
+        EXPECT_LE(p["x"].get<double>() + p["width"].get<double>(), width) << name;
+        EXPECT_LE(p["y"].get<double>() + p["height"].get<double>(), height) << name;
+        EXPECT_EQ(p["clippedLabels"], nlohmann::json::array()) << name;
+        for (std::size_t k = i + 1; k < panels.size(); ++k) {
+            EXPECT_FALSE(overlap(p, panels[k])) << name << " overlaps " << panels[k]["name"];
+        }
+    }
+    EXPECT_FALSE(layout["anyLabelClipped"].get<bool>()) << what;
+}
+
+TEST(ViewerTest, PanelsDoNotOverlapStayInTheWindowAndTheirLabelsFitAtAnySize) {
+    REQUIRE_XVFB();
+    const fs::path dir = scratchDir("viewer-layout");
+    // A scene (the Scene panel, with its "GBuffer view" combo), a chain, and a value that cannot be saved
+    // (the messages panel): every panel there is, at the default size and after two resizes.
+    writeFile(dir / "s.txt", "set ColorSepia.Toned=0.5\nedit 0.Toned=0.4\nsave\nlayout default.json\n"
+                             "resize 1000 640\nlayout smaller.json\nresize 1400 900\nlayout larger.json\n");
+    const ProcessResult r = runViewer(
+        {testScene("room").string(), effect("Sepia.pp").string(), "--size", "160x90", "--script", "s.txt"},
+        dir);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json first = readJson(dir / "default.json");
+    std::set<std::string> names;
+    for (const nlohmann::json& p : first["panels"]) {
+        names.insert(p["name"].get<std::string>());
+    }
+    EXPECT_EQ(names, (std::set<std::string>{"Chain", "Probe", "Scene", "Messages"}));
+    expectTidy(first, 1280, 800, "default");
+    expectTidy(readJson(dir / "smaller.json"), 1000, 640, "1000x640");
+    expectTidy(readJson(dir / "larger.json"), 1400, 900, "1400x900");
 }
 
 TEST(ViewerTest, DroppedFilesAddChainsAndReplaceTheInput) {
