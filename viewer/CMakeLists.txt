@@ -12,7 +12,8 @@ add_executable(ppfx-view
   ${CMAKE_CURRENT_SOURCE_DIR}/TextFile.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/Tuning.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/PanelLayout.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/PanelMeter.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/PanelMeter.cpp
+  ${PROJECT_SOURCE_DIR}/pp/cli/SizeOption.cpp)
 target_include_directories(ppfx-view PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(ppfx-view PRIVATE ppfx_core ppfx_effects ppfx_deferred glfw PkgConfig::IMGUI OpenGL::OpenGL
   CLI11::CLI11 nlohmann_json::nlohmann_json)
