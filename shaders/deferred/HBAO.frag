@@ -29,11 +29,13 @@ out vec4 fragColor;
 const float kHalfPi = 1.57079632679;
 const float kTwoPi = 6.28318530718;
 
-ivec2 gbufferSize;
+// Every function that needs the GBuffer's size takes it as an argument (size, from textureSize of uRT1): a
+// global assigned in ambientOcclusion() and read in functions above it is what the compiler has to report
+// as used uninitialized, since it cannot see that every call comes after the assignment.
 
 // The eye position (+z forward) of texel t at linear depth z.
-vec3 eyePosition(ivec2 t, float z) {
-    vec3 p = gbuffer_viewPosition((vec2(t) + 0.5) / vec2(gbufferSize), z);
+vec3 eyePosition(ivec2 t, float z, ivec2 size) {
+    vec3 p = gbuffer_viewPosition((vec2(t) + 0.5) / vec2(size), z);
     return vec3(p.xy, z);
 }
 
@@ -49,12 +51,12 @@ float elevation(vec3 t) {
 // Where the tangent plane dot(N, X) = w meets the view ray through texel t; at silhouettes (the plane seen
 // edge-on or from behind) the texel's own position, as in the original. The ray is X(z) = A z + B, which
 // covers orthographic cameras too.
-vec3 neighbour(ivec2 t, vec3 n, float w, out bool ok) {
-    ok = ao_onScreen(t, gbufferSize);
+vec3 neighbour(ivec2 t, ivec2 size, vec3 n, float w, out bool ok) {
+    ok = ao_onScreen(t, size);
     if (!ok) {
         return vec3(0.0);
     }
-    vec2 ndc = (vec2(t) + 0.5) / vec2(gbufferSize) * 2.0 - 1.0;
+    vec2 ndc = (vec2(t) + 0.5) / vec2(size) * 2.0 - 1.0;
     vec3 a = vec3(ndc * ppfx_RayScale, 1.0);
     vec3 b = vec3(ndc * ppfx_RayOffset, 0.0);
     float na = dot(n, a);
@@ -66,14 +68,14 @@ vec3 neighbour(ivec2 t, vec3 n, float w, out bool ok) {
     }
     float zt = texelFetch(uRT1, t, 0).b;
     ok = ao_surface(zt);
-    return eyePosition(t, zt);
+    return eyePosition(t, zt, size);
 }
 #else
-vec3 neighbour(ivec2 t, out bool ok) {
-    ok = ao_onScreen(t, gbufferSize);
+vec3 neighbour(ivec2 t, ivec2 size, out bool ok) {
+    ok = ao_onScreen(t, size);
     float zt = ok ? texelFetch(uRT1, t, 0).b : 0.0;
     ok = ok && ao_surface(zt);
-    return eyePosition(t, zt);
+    return eyePosition(t, zt, size);
 }
 #endif
 
@@ -92,7 +94,8 @@ vec3 shorterDifference(vec3 p, vec3 forward, bool forwardOk, vec3 backward, bool
 }
 
 // Occlusion along one direction: delta is the step in whole texels, start the jittered first offset.
-float horizonOcclusion(ivec2 c, vec3 p, vec2 start, vec2 delta, int steps, vec3 dPdu, vec3 dPdv) {
+float horizonOcclusion(ivec2 c, ivec2 size, vec3 p, vec2 start, vec2 delta, int steps, vec3 dPdu,
+                       vec3 dPdv) {
     if (delta == vec2(0.0)) {
         return 0.0; // the step rounds to no texel: nothing to march over
     }
@@ -102,14 +105,14 @@ float horizonOcclusion(ivec2 c, vec3 p, vec2 start, vec2 delta, int steps, vec3 
     for (int j = 0; j < steps; ++j) {
         at += delta;
         ivec2 t = ivec2(at);
-        if (!ao_onScreen(t, gbufferSize)) {
+        if (!ao_onScreen(t, size)) {
             break; // nothing is known beyond the image
         }
         float zs = texelFetch(uRT1, t, 0).b;
         if (!ao_surface(zs)) {
             continue; // the background is infinitely far: it never occludes
         }
-        vec3 d = eyePosition(t, zs) - p;
+        vec3 d = eyePosition(t, zs, size) - p;
         float d2 = dot(d, d);
         if (d2 < uRadius2 && d2 > 0.0) {
             // sin of the sample's elevation, (P.z - S.z) / |S - P|: comparing sines is comparing the
@@ -125,9 +128,9 @@ float horizonOcclusion(ivec2 c, vec3 p, vec2 start, vec2 delta, int steps, vec3 
 }
 
 float ambientOcclusion() {
-    gbufferSize = textureSize(uRT1, 0);
+    ivec2 size = textureSize(uRT1, 0);
 #ifdef BLUR
-    ivec2 c = ao_centreTexel(gl_FragCoord.xy, uTargetSize, gbufferSize);
+    ivec2 c = ao_centreTexel(gl_FragCoord.xy, uTargetSize, size);
 #else
     ivec2 c = ivec2(gl_FragCoord.xy);
 #endif
@@ -135,11 +138,11 @@ float ambientOcclusion() {
     if (!ao_surface(g.b)) {
         return 1.0; // background: nothing to occlude
     }
-    vec3 p = eyePosition(c, g.b);
+    vec3 p = eyePosition(c, g.b, size);
 
     // The radius projected to texels: the view at depth z spans 2 * (RayScale z + RayOffset).
     vec2 halfView = max(ppfx_RayScale * g.b + ppfx_RayOffset, vec2(1.0e-30));
-    vec2 radiusTexels = 0.5 * uRadius * vec2(gbufferSize) / halfView;
+    vec2 radiusTexels = 0.5 * uRadius * vec2(size) / halfView;
     float n = min(float(uNumSteps), min(radiusTexels.x, radiusTexels.y));
     if (!(n >= 1.0)) {
         return 1.0; // the radius covers less than a texel (or is 0): no occlusion to find
@@ -152,15 +155,15 @@ float ambientOcclusion() {
     vec3 nv = gbuffer_decodeNormal(g.rg);
     vec3 nrm = vec3(nv.xy, -nv.z);
     float w = dot(p, nrm);
-    vec3 pr = neighbour(c + ivec2(1, 0), nrm, w, okR);
-    vec3 pl = neighbour(c - ivec2(1, 0), nrm, w, okL);
-    vec3 pt = neighbour(c + ivec2(0, 1), nrm, w, okT);
-    vec3 pb = neighbour(c - ivec2(0, 1), nrm, w, okB);
+    vec3 pr = neighbour(c + ivec2(1, 0), size, nrm, w, okR);
+    vec3 pl = neighbour(c - ivec2(1, 0), size, nrm, w, okL);
+    vec3 pt = neighbour(c + ivec2(0, 1), size, nrm, w, okT);
+    vec3 pb = neighbour(c - ivec2(0, 1), size, nrm, w, okB);
 #else
-    vec3 pr = neighbour(c + ivec2(1, 0), okR);
-    vec3 pl = neighbour(c - ivec2(1, 0), okL);
-    vec3 pt = neighbour(c + ivec2(0, 1), okT);
-    vec3 pb = neighbour(c - ivec2(0, 1), okB);
+    vec3 pr = neighbour(c + ivec2(1, 0), size, okR);
+    vec3 pl = neighbour(c - ivec2(1, 0), size, okL);
+    vec3 pt = neighbour(c + ivec2(0, 1), size, okT);
+    vec3 pb = neighbour(c - ivec2(0, 1), size, okB);
 #endif
     vec3 dPdu = shorterDifference(p, pr, okR, pl, okL);
     vec3 dPdv = shorterDifference(p, pt, okT, pb, okB);
@@ -172,7 +175,7 @@ float ambientOcclusion() {
         vec2 dir = vec2(cos(angle), sin(angle));
         dir = vec2(dir.x * rnd.x - dir.y * rnd.y, dir.x * rnd.y + dir.y * rnd.x); // rotate by the random angle
         vec2 delta = dir * stepTexels;
-        ao += horizonOcclusion(c, p, round(rnd.z * delta), round(delta), steps, dPdu, dPdv);
+        ao += horizonOcclusion(c, size, p, round(rnd.z * delta), round(delta), steps, dPdu, dPdv);
     }
     return 1.0 - ao / float(uNumDirections) * uContrast;
 }

@@ -37,17 +37,18 @@ const ivec2 kRingPattern[20] =
 
 const ivec2 kBlockCorner[4] = ivec2[4](ivec2(0, 1), ivec2(1, 1), ivec2(1, 0), ivec2(0, 0));
 
-ivec2 gbufferSize;
+// The GBuffer's size (textureSize of uRT1) is an argument of every function that needs it, as in HBAO.frag:
+// a global assigned in ambientOcclusion() and read in the functions above it is reported used uninitialized.
 
-vec3 normalAt(ivec2 t) {
-    return gbuffer_decodeNormal(texelFetch(uRT1, clamp(t, ivec2(0), gbufferSize - 1), 0).rg);
+vec3 normalAt(ivec2 t, ivec2 size) {
+    return gbuffer_decodeNormal(texelFetch(uRT1, clamp(t, ivec2(0), size - 1), 0).rg);
 }
 
 // 0.5 + a quarter of the summed disagreement of four mirrored normal pairs: 0.5 on flat surfaces.
-float normalDisagreement(ivec2 c) {
+float normalDisagreement(ivec2 c, ivec2 size) {
     float sum = 0.0;
     for (int i = 0; i < 4; ++i) {
-        float d = dot(normalAt(c + kNormalPattern[i]), normalAt(c - kNormalPattern[i] - ivec2(1)));
+        float d = dot(normalAt(c + kNormalPattern[i], size), normalAt(c - kNormalPattern[i] - ivec2(1), size));
         sum += d > uAcceptAngle ? 0.0 : 1.0 - abs(d) * 0.25;
     }
     return 0.5 + sum * 0.25;
@@ -55,8 +56,8 @@ float normalDisagreement(ivec2 c) {
 
 // Depth of texel t for the valley tests (moved along its normal by NormalScale for the second one); ok is
 // false off screen and on the background, which never occlude.
-void depthsAt(ivec2 t, out float z, out float zMoved, out bool ok) {
-    ok = ao_onScreen(t, gbufferSize);
+void depthsAt(ivec2 t, ivec2 size, out float z, out float zMoved, out bool ok) {
+    ok = ao_onScreen(t, size);
     vec4 g = ok ? texelFetch(uRT1, t, 0) : vec4(0.0);
     ok = ok && ao_surface(g.b);
     z = g.b;
@@ -75,19 +76,19 @@ float valley(float centre, float a, float b) {
 }
 
 float ambientOcclusion() {
-    gbufferSize = textureSize(uRT1, 0);
+    ivec2 size = textureSize(uRT1, 0);
 #ifdef BLUR
-    ivec2 c = ao_centreTexel(gl_FragCoord.xy, uTargetSize, gbufferSize);
+    ivec2 c = ao_centreTexel(gl_FragCoord.xy, uTargetSize, size);
 #else
     ivec2 c = ivec2(gl_FragCoord.xy);
 #endif
     float zc, zcMoved;
     bool okc;
-    depthsAt(c, zc, zcMoved, okc);
+    depthsAt(c, size, zc, zcMoved, okc);
     if (!okc) {
         return 1.0; // background
     }
-    float disagreement = normalDisagreement(c);
+    float disagreement = normalDisagreement(c, size);
     if (disagreement <= 0.5) {
         return 1.0; // flat neighbourhood: no valley to find
     }
@@ -102,8 +103,8 @@ float ambientOcclusion() {
             weights += w;
             float za, zaMoved, zb, zbMoved;
             bool oka, okb;
-            depthsAt(t, za, zaMoved, oka);
-            depthsAt(2 * c - t, zb, zbMoved, okb);
+            depthsAt(t, size, za, zaMoved, oka);
+            depthsAt(2 * c - t, size, zb, zbMoved, okb);
             if (oka && okb) {
                 float v = valley(zc, za, zb);
 #ifdef NORMALS
