@@ -20,6 +20,8 @@ void main() {
     vec3 c = t.b > 0.0 ? gbuffer_decodeNormal(t.rg) * 0.5 + 0.5 : vec3(0.0);
 #elif defined(VIEW_Depth)
     vec3 c = vec3(t.b / max(uFar, 1e-30));
+#else
+#error GBufferDebug.frag is built with one VIEW_<name> define of a GBuffer view
 #endif
     fragColor = vec4(c, 1.0);
 }
