@@ -143,6 +143,7 @@ private:
 
 bool Viewer::init() {
     Diagnostics diags;
+    format::checkDataDirs(o_.dataDirs, diags); // a typo in a folder name is a warning (PPR015)
     for (const std::string& d : o_.dataDirs) {
         paths_.append(format::SearchPaths::forDataDir(d));
     }
@@ -161,7 +162,8 @@ bool Viewer::init() {
         // Stands for the rendered image (size, type, encoding): F16 as `ppfx render` writes its output from.
         input_ = image::Image::allocate(o_.sceneWidth, o_.sceneHeight, 4, image::PixelType::F16,
                                         image::Encoding::Srgb);
-        return !diags.hasErrors() || (std::cerr << formatDiagnostics(diags), false);
+        std::cerr << formatDiagnostics(diags);
+        return !diags.hasErrors();
     }
     std::optional<image::Image> img = image::readImage(inputPath_, diags);
     if (!img || diags.hasErrors()) {
@@ -169,6 +171,7 @@ bool Viewer::init() {
         return false;
     }
     input_ = std::move(*img);
+    std::cerr << formatDiagnostics(diags); // the warnings
     return true;
 }
 

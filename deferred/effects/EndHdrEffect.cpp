@@ -62,6 +62,12 @@ public:
     }
 
     [[nodiscard]] std::vector<std::string> providedTextures() const override { return {"Bloom"}; }
+    // settingsFrom's reads that no uniform of EndHDR.frag has.
+    [[nodiscard]] std::vector<std::string> readParameters() const override {
+        return {"AutomaticAverageLuminance", "LightAdaptation", "Tau",        "BloomBrightThreshold",
+                "BloomBlurPasses",           "BloomDownscale",  "WhiteLevel", "Key",
+                "LuminanceConvert",          "AverageLuminance"};
+    }
 
 private:
     std::unique_ptr<ShaderCache> shaders_;

@@ -1,5 +1,6 @@
 #include "renderer/RendererFile.h"
 
+#include "base/NearName.h"
 #include "format/ParameterParser.h"
 #include "format/XmlDocument.h"
 
@@ -90,6 +91,7 @@ std::optional<RendererDef> parseRendererText(const std::string& path, const std:
     if (!doc) {
         return std::nullopt;
     }
+    doc->checkDuplicateAttributes("PPD032", diags);
     pugi::xml_node root = doc->root();
     if (std::string_view(root.name()) != "SceneRenderer") {
         diags.error(
@@ -130,8 +132,10 @@ std::optional<RendererDef> parseRendererText(const std::string& path, const std:
                     if (auto r = format::resolveFile(a.value(), baseDir, paths.textureRoots)) {
                         def.environmentMap = *r;
                     } else {
-                        diags.error("PPD028", doc->locate(el, a),
-                                    std::string("environment map not found: '") + a.value() + "'");
+                        Diagnostic& d =
+                            diags.error("PPD028", doc->locate(el, a),
+                                        std::string("environment map not found: '") + a.value() + "'");
+                        format::noteSearchedPlaces(d, a.value(), baseDir, paths.textureRoots);
                     }
                 } else {
                     unknownAttribute(el, a);
@@ -141,8 +145,9 @@ std::optional<RendererDef> parseRendererText(const std::string& path, const std:
         }
         if (name != "Pass") {
             diags.error("PPD025", doc->locate(el),
-                        "unknown element <" + std::string(name) +
-                            "> (a scene-renderer file holds <General> and <Pass>)");
+                        "unknown element <" + std::string(name) + ">" +
+                            didYouMean(name, {"General", "Pass"}) +
+                            " (a scene-renderer file holds <General> and <Pass>)");
             continue;
         }
         pugi::xml_attribute typeAttr = el.attribute("Type");
@@ -157,8 +162,8 @@ std::optional<RendererDef> parseRendererText(const std::string& path, const std:
         const PassType* type = findPassType(typeAttr.value());
         if (type == nullptr) {
             diags.error("PPD021", doc->locate(el, typeAttr),
-                        std::string("unknown pass type '") + typeAttr.value() + "' (known: " + join(known) +
-                            ")");
+                        std::string("unknown pass type '") + typeAttr.value() + "'" +
+                            didYouMean(typeAttr.value(), known) + " (known: " + join(known) + ")");
             continue;
         }
         RendererPassDef pass = defaultsOf(*type);
@@ -233,7 +238,7 @@ std::optional<RendererDef> parseRendererText(const std::string& path, const std:
                     names.push_back(q.name);
                 }
                 diags.error("PPD022", p->location,
-                            type->name + " has no parameter '" + p->name + "'" +
+                            type->name + " has no parameter '" + p->name + "'" + didYouMean(p->name, names) +
                                 (names.empty() ? " (it has none)" : " (it has " + join(names) + ")"));
             } else if (slot->type != p->type) {
                 diags.error("PPD022", p->location,

@@ -133,7 +133,7 @@ int runAccuracy(const AccuracyOptions& o, const CommonOptions& common) {
         }
     }
 
-    const format::SearchPaths paths = searchPaths(common);
+    const format::SearchPaths paths = searchPaths(common, diags);
     // Effects.
     fs::path effectsDir = o.effectsDir;
     if (effectsDir.empty()) {

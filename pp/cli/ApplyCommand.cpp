@@ -10,6 +10,7 @@
 #include "image/NonFinite.h"
 #include "runtime/ChainInstance.h"
 #include "runtime/ChainLoader.h"
+#include "runtime/UniformCoverage.h"
 
 #include <chrono>
 #include <condition_variable>
@@ -194,13 +195,15 @@ int runApply(const ApplyOptions& o, const CommonOptions& common) {
     if (diags.hasErrors()) {
         return fail(kExitErrors);
     }
-    const format::SearchPaths paths = searchPaths(common);
+    const format::SearchPaths paths = searchPaths(common, diags);
     const runtime::Registries registries = builtinRegistries();
     std::optional<runtime::LoadedChain> chain =
         runtime::loadChains(o.chains, paths, registries, overrides, diags);
     if (!chain) {
         return fail(kExitErrors);
     }
+    // The author's silent mistakes (a misspelt parameter, an unset uniform), once per run, not per image.
+    runtime::checkUniformCoverage(*chain, paths, diags);
     std::optional<CreatedFolders> outputFolder;
     if (jobs->batch) {
         std::error_code ec;

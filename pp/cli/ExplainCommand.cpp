@@ -111,7 +111,7 @@ int runExplain(const ExplainOptions& o, const CommonOptions& common) {
     int w = size->width;
     int h = size->height;
     std::vector<runtime::ParamOverride> overrides = parseOverrides(o.sets, diags);
-    const format::SearchPaths paths = searchPaths(common);
+    const format::SearchPaths paths = searchPaths(common, diags);
     const runtime::Registries registries = builtinRegistries();
     std::optional<runtime::LoadedChain> chain =
         runtime::loadChains(o.chains, paths, registries, overrides, diags);

@@ -157,7 +157,7 @@ int runRender(const RenderOptions& o, const CommonOptions& common) {
     if (diags.hasErrors()) {
         return fail(kExitErrors);
     }
-    const format::SearchPaths paths = searchPaths(common);
+    const format::SearchPaths paths = searchPaths(common, diags);
     std::optional<deferred::RendererDef> renderer =
         o.sr.empty() ? std::optional<deferred::RendererDef>(deferred::defaultRenderer())
                      : deferred::parseRendererFile(o.sr, paths, diags);

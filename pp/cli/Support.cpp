@@ -27,7 +27,8 @@ void addCommonOptions(CLI::App& cmd, CommonOptions& o) {
             "SIZE"));
 }
 
-format::SearchPaths searchPaths(const CommonOptions& o) {
+format::SearchPaths searchPaths(const CommonOptions& o, Diagnostics& diags) {
+    format::checkDataDirs(o.dataDirs, diags);
     format::SearchPaths p;
     for (const std::string& d : o.dataDirs) {
         p.append(format::SearchPaths::forDataDir(d));

@@ -13,7 +13,8 @@
 
 namespace ppfx::cli {
 
-format::SearchPaths searchPaths(const CommonOptions& o);
+// The search paths of the options; warns (PPR015) about a --data-dir or PPFX_DATA_DIR that is not a folder.
+format::SearchPaths searchPaths(const CommonOptions& o, Diagnostics& diags);
 runtime::Registries builtinRegistries();
 // Prints diagnostics to stderr, gcc-style.
 void printDiagnostics(const Diagnostics& d);

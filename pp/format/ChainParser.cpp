@@ -1,5 +1,6 @@
 #include "format/ChainParser.h"
 
+#include "base/NearName.h"
 #include "base/SourceText.h"
 #include "format/Limits.h"
 #include "format/MaterialResolver.h"
@@ -28,6 +29,8 @@ std::optional<TextureFormat> parseFormatAttribute(const XmlDocument& doc, pugi::
                    [](unsigned char c) { return std::toupper(c); });
     if (auto f = textureFormatFromName(upper)) {
         hint = "; names are case-sensitive: did you mean " + std::string(textureFormatName(*f)) + "?";
+    } else {
+        hint = didYouMean(v, {"R8G8B8", "R8G8B8A8", "R16G16B16A16F", "R32G32B32A32F"});
     }
     diags.error("PPC006", doc.locate(el, a),
                 "unknown TextureFormat \"" + std::string(v) + "\" (expected " + formatNameList() + ")" +
@@ -41,7 +44,8 @@ void warnUnknownAttributes(const XmlDocument& doc, pugi::xml_node el,
         if (std::find(known.begin(), known.end(), std::string_view(a.name())) == known.end()) {
             diags.warning("PPC010", doc.locate(el, a),
                           std::string("unknown attribute '") + a.name() + "' on <" + el.name() +
-                              "> is ignored");
+                              "> is ignored" +
+                              didYouMean(a.name(), std::vector<std::string>(known.begin(), known.end())));
         }
     }
 }
@@ -65,6 +69,7 @@ std::optional<ChainDef> parseChainText(const std::string& path, const std::strin
     if (!doc) {
         return std::nullopt;
     }
+    doc->checkDuplicateAttributes("PPC022", diags);
     pugi::xml_node root = doc->root();
     if (std::string_view(root.name()) != "PostProcess") {
         diags.error("PPC001", doc->locate(root),
@@ -92,7 +97,7 @@ std::optional<ChainDef> parseChainText(const std::string& path, const std::strin
             list += (list.empty() ? "" : ", ") + c;
         }
         diags.error("PPC011", where,
-                    "unknown special pass class '" + name + "'" +
+                    "unknown special pass class '" + name + "'" + didYouMean(name, classes.all) +
                         (list.empty() ? std::string() : " (known: " + list + ")"));
         return false;
     };
@@ -149,12 +154,14 @@ std::optional<ChainDef> parseChainText(const std::string& path, const std::strin
                 if (auto r = resolveMaterial(pass.materialRef, baseDir, paths, lookedFor)) {
                     pass.materialPath = r->path;
                 } else {
-                    diags.error("PPC013", pass.materialLocation,
-                                "material not found: '" + pass.materialRef + "'" +
-                                    (lookedFor != pass.materialRef
-                                         ? " (the original's effect; looked for '" + lookedFor + "')"
-                                         : "") +
-                                    " (looked beside the chain and in the material roots)");
+                    Diagnostic& d =
+                        diags.error("PPC013", pass.materialLocation,
+                                    "material not found: '" + pass.materialRef + "'" +
+                                        (lookedFor != pass.materialRef
+                                             ? " (the original's effect; looked for '" + lookedFor + "')"
+                                             : "") +
+                                        " (looked beside the chain and in the material roots)");
+                    noteSearchedPlaces(d, lookedFor, baseDir, paths.materialRoots);
                 }
             }
             if (pugi::xml_attribute cls = el.attribute("Class")) {
@@ -215,8 +222,9 @@ std::optional<ChainDef> parseChainText(const std::string& path, const std::strin
             }
         } else {
             diags.error("PPC009", doc->locate(el),
-                        "unknown element <" + std::string(name) +
-                            "> (a chain holds <General> and <Pass> elements)");
+                        "unknown element <" + std::string(name) + ">" +
+                            didYouMean(name, {"General", "Pass", "Controller"}) +
+                            " (a chain holds <General>, <Controller> and <Pass> elements)");
         }
     }
     if (chain.passes.empty() && diags.errorCount() == errorsBefore) {

@@ -1,9 +1,11 @@
 #include "format/MaterialParser.h"
 
+#include "base/NearName.h"
 #include "format/Limits.h"
 #include "format/ParameterParser.h"
 #include "format/XmlDocument.h"
 
+#include <algorithm>
 #include <set>
 #include <unordered_map>
 
@@ -31,21 +33,28 @@ bool parseShader(const XmlDocument& doc, pugi::xml_node el, const std::string& b
         if (auto r = resolveFile(a.value(), baseDir, paths.shaderRoots)) {
             target = *r;
         } else {
-            diags.error("PPM012", doc.locate(el, a),
-                        std::string("shader file not found: '") + a.value() +
-                            "' (looked beside the material and in the shader roots)");
+            Diagnostic& d = diags.error("PPM012", doc.locate(el, a),
+                                        std::string("shader file not found: '") + a.value() +
+                                            "' (looked beside the material and in the shader roots)");
+            noteSearchedPlaces(d, a.value(), baseDir, paths.shaderRoots);
             ok = false;
         }
     };
+    std::vector<std::string_view> given; // a repeated attribute is PPM023 (XmlDocument), not resolved again
     for (pugi::xml_attribute a : el.attributes()) {
         std::string_view n = a.name();
+        if (std::find(given.begin(), given.end(), n) != given.end()) {
+            continue;
+        }
+        given.push_back(n);
         if (n == "Fragment") {
             resolve(a, out.fragment);
         } else if (n == "Vertex") {
             resolve(a, out.vertex);
         } else {
             diags.warning("PPM014", doc.locate(el, a),
-                          "unknown attribute '" + std::string(n) + "' on <Shader> is ignored");
+                          "unknown attribute '" + std::string(n) + "' on <Shader> is ignored" +
+                              didYouMean(n, {"Fragment", "Vertex"}));
         }
     }
     if (!el.attribute("Fragment")) {
@@ -106,6 +115,7 @@ std::optional<MaterialDef> parseMaterialText(const std::string& path, const std:
     if (!doc) {
         return std::nullopt;
     }
+    doc->checkDuplicateAttributes("PPM023", diags);
     pugi::xml_node root = doc->root();
     if (std::string_view(root.name()) != "Material") {
         diags.error("PPM001", doc->locate(root),
@@ -121,7 +131,8 @@ std::optional<MaterialDef> parseMaterialText(const std::string& path, const std:
     for (pugi::xml_attribute a : root.attributes()) {
         if (std::string_view(a.name()) != "Version") {
             diags.warning("PPM014", doc->locate(root, a),
-                          std::string("unknown attribute '") + a.name() + "' on <Material> is ignored");
+                          std::string("unknown attribute '") + a.name() + "' on <Material> is ignored" +
+                              didYouMean(a.name(), {"Version"}));
         }
     }
 

@@ -1,5 +1,6 @@
 #include "format/ParameterParser.h"
 
+#include "base/NearName.h"
 #include "format/BuiltinNames.h"
 
 #include <charconv>
@@ -162,9 +163,12 @@ std::optional<ParameterDef> parseParameter(const XmlDocument& doc, pugi::xml_nod
     const SourceLocation where = doc.locate(element);
     std::optional<ParamType> type = paramTypeFromName(element.name());
     if (!type) {
-        diags.error("PPM003", where,
-                    std::string("unknown parameter type <") + element.name() +
-                        "> (expected Float, Float2..4, Integer, Integer2..4, Float3x3, Float4x4 or Texture)");
+        diags.error(
+            "PPM003", where,
+            std::string("unknown parameter type <") + element.name() + ">" +
+                didYouMean(element.name(), {"Float", "Float2", "Float3", "Float4", "Integer", "Integer2",
+                                            "Integer3", "Integer4", "Float3x3", "Float4x4", "Texture"}) +
+                " (expected Float, Float2..4, Integer, Integer2..4, Float3x3, Float4x4 or Texture)");
         return std::nullopt;
     }
     ParameterDef p;
@@ -184,9 +188,13 @@ std::optional<ParameterDef> parseParameter(const XmlDocument& doc, pugi::xml_nod
     }
     bool ok = true;
     auto unknownAttribute = [&](pugi::xml_attribute a) {
+        const std::vector<std::string> known =
+            p.type == ParamType::Texture
+                ? std::vector<std::string>{"Name", "Create", "Filter", "Wrap", "Size"}
+                : std::vector<std::string>{"Name", "Min", "Max", "Step"};
         diags.warning("PPM014", doc.locate(element, a),
                       std::string("unknown attribute '") + a.name() + "' on <" + element.name() +
-                          "> is ignored");
+                          "> is ignored" + didYouMean(a.name(), known));
     };
     if (p.type != ParamType::Texture) {
         for (pugi::xml_attribute a : element.attributes()) {
@@ -282,9 +290,10 @@ std::optional<ParameterDef> parseParameter(const XmlDocument& doc, pugi::xml_nod
             } else if (auto resolved = resolveFile(value, baseDir, paths.textureRoots)) {
                 t.file = *resolved;
             } else {
-                diags.error("PPM013", doc.locateText(element),
-                            "texture file not found: '" + value +
-                                "' (looked beside the file and in the texture roots)");
+                Diagnostic& d = diags.error("PPM013", doc.locateText(element),
+                                            "texture file not found: '" + value +
+                                                "' (looked beside the file and in the texture roots)");
+                noteSearchedPlaces(d, value, baseDir, paths.textureRoots);
                 ok = false;
             }
         }

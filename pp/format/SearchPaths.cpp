@@ -1,5 +1,6 @@
 #include "format/SearchPaths.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
@@ -57,6 +58,50 @@ std::optional<std::string> resolveFile(const std::string& ref, const std::string
         }
     }
     return std::nullopt;
+}
+
+std::vector<std::string> searchedPlaces(const std::string& ref, const std::string& baseDir,
+                                        const std::vector<std::string>& roots) {
+    std::vector<std::string> places;
+    auto add = [&places](const fs::path& p) {
+        std::string s = p.lexically_normal().string();
+        if (std::find(places.begin(), places.end(), s) == places.end()) {
+            places.push_back(std::move(s));
+        }
+    };
+    const fs::path r(ref);
+    if (r.is_absolute()) {
+        add(r);
+        return places;
+    }
+    add(fs::path(baseDir) / r);
+    for (const std::string& root : roots) {
+        add(fs::path(root) / r);
+    }
+    return places;
+}
+
+void noteSearchedPlaces(Diagnostic& d, const std::string& ref, const std::string& baseDir,
+                        const std::vector<std::string>& roots) {
+    for (const std::string& place : searchedPlaces(ref, baseDir, roots)) {
+        d.notes.push_back(Diagnostic{Severity::Note, "", {}, "looked for " + place, {}});
+    }
+}
+
+void checkDataDirs(const std::vector<std::string>& dataDirs, Diagnostics& diags) {
+    std::error_code ec;
+    for (const std::string& d : dataDirs) {
+        if (!fs::is_directory(d, ec)) {
+            diags.warning("PPR015", SourceLocation{"--data-dir", 0, 0},
+                          "'" + d + "' is not a folder; nothing will be found there");
+        }
+    }
+    if (const char* env = std::getenv("PPFX_DATA_DIR"); env != nullptr && *env != '\0') {
+        if (!fs::is_directory(env, ec)) {
+            diags.warning("PPR015", SourceLocation{"PPFX_DATA_DIR", 0, 0},
+                          std::string("'") + env + "' is not a folder; nothing will be found there");
+        }
+    }
 }
 
 std::string parentDir(const std::string& path) {

@@ -1,5 +1,6 @@
 #include "format/XmlDocument.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstring>
 
@@ -78,15 +79,16 @@ std::size_t XmlDocument::tagEnd(std::size_t from) const {
     return source_.text().size();
 }
 
-SourceLocation XmlDocument::locate(pugi::xml_node node, pugi::xml_attribute attr) const {
-    std::ptrdiff_t off = node.offset_debug();
-    if (off < 0 || !attr) {
-        return locate(node);
+std::vector<std::size_t> XmlDocument::attributeOffsets(pugi::xml_node node, std::string_view name) const {
+    std::vector<std::size_t> found;
+    const std::ptrdiff_t off = node.offset_debug();
+    if (off < 0 || name.empty()) {
+        return found;
     }
     const std::string& text = source_.text();
     const std::size_t start = static_cast<std::size_t>(off);
     const std::size_t end = tagEnd(start);
-    const std::string name = attr.name();
+    auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
     char quote = 0;
     for (std::size_t i = start; i + name.size() <= end; ++i) {
         const char c = text[i];
@@ -100,19 +102,58 @@ SourceLocation XmlDocument::locate(pugi::xml_node node, pugi::xml_attribute attr
             quote = c;
             continue;
         }
-        const bool boundary = i > start && (text[i - 1] == ' ' || text[i - 1] == '\t' ||
-                                            text[i - 1] == '\n' || text[i - 1] == '\r');
-        if (boundary && text.compare(i, name.size(), name) == 0) {
+        if (i > start && blank(text[i - 1]) && text.compare(i, name.size(), name) == 0) {
             std::size_t j = i + name.size();
-            while (j < end && (text[j] == ' ' || text[j] == '\t' || text[j] == '\n' || text[j] == '\r')) {
+            while (j < end && blank(text[j])) {
                 ++j;
             }
             if (j < end && text[j] == '=') {
-                return source_.locate(i);
+                found.push_back(i);
             }
         }
     }
-    return locate(node);
+    return found;
+}
+
+SourceLocation XmlDocument::locate(pugi::xml_node node, pugi::xml_attribute attr) const {
+    const std::vector<std::size_t> at =
+        attr ? attributeOffsets(node, attr.name()) : std::vector<std::size_t>{};
+    return at.empty() ? locate(node) : source_.locate(at.front());
+}
+
+bool XmlDocument::checkDuplicateAttributes(std::string_view code, Diagnostics& diags) const {
+    bool ok = true;
+    std::vector<pugi::xml_node> stack = {doc_.document_element()};
+    while (!stack.empty()) {
+        const pugi::xml_node el = stack.back();
+        stack.pop_back();
+        if (!el) {
+            continue;
+        }
+        std::vector<std::string_view> seen;
+        for (pugi::xml_attribute a : el.attributes()) {
+            const std::string_view name = a.name();
+            if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
+                continue; // reported with its first repetition
+            }
+            seen.push_back(name);
+            const std::vector<std::size_t> at = attributeOffsets(el, name);
+            for (std::size_t k = 1; k < at.size(); ++k) {
+                Diagnostic& d = diags.error(code, source_.locate(at[k]),
+                                            "attribute '" + std::string(name) + "' given twice in <" +
+                                                el.name() + ">: XML allows each attribute once; remove one");
+                d.notes.push_back(
+                    Diagnostic{Severity::Note, "", source_.locate(at[0]), "first given here", {}});
+                ok = false;
+            }
+        }
+        for (pugi::xml_node child = el.last_child(); child; child = child.previous_sibling()) {
+            if (child.type() == pugi::node_element) {
+                stack.push_back(child);
+            }
+        }
+    }
+    return ok;
 }
 
 SourceLocation XmlDocument::locateText(pugi::xml_node node) const {

@@ -7,6 +7,8 @@
 
 #include <memory>
 #include <pugixml.hpp>
+#include <string_view>
+#include <vector>
 
 namespace ppfx::format {
 
@@ -29,9 +31,16 @@ public:
     // Position of the element's text content (just after the start tag).
     [[nodiscard]] SourceLocation locateText(pugi::xml_node node) const;
 
+    // Reports `code` at every repetition of an attribute in one element (pugixml keeps them all, and
+    // readers took the first or the last, whichever their loop found), with a note at the first. False
+    // when there was one.
+    bool checkDuplicateAttributes(std::string_view code, Diagnostics& diags) const;
+
 private:
     XmlDocument() = default;
     [[nodiscard]] std::size_t tagEnd(std::size_t from) const;
+    // Offsets of every "name=" inside the element's start tag, in order.
+    [[nodiscard]] std::vector<std::size_t> attributeOffsets(pugi::xml_node node, std::string_view name) const;
 
     SourceText source_;
     std::string buffer_; // pugixml parses in place; offsets index this copy, identical to the source text

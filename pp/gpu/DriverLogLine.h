@@ -11,7 +11,7 @@
 namespace ppfx::gpu {
 
 struct DriverLogLine {
-    int sourceString = 0; // the "#line L S" number S: an index into ShaderSource::files
+    int sourceString = 0; // read, not used for mapping: ShaderSource has no #line directives (see there)
     int line = 0;
     int column = 0;     // 0 when the driver gives none (NVIDIA)
     bool error = false; // else a warning (Mesa's "info" too)

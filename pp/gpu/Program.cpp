@@ -1,6 +1,6 @@
 #include "gpu/Program.h"
 
-#include "gpu/DriverLogLine.h"
+#include "gpu/ShaderLogMap.h"
 
 #include <sstream>
 #include <vector>
@@ -105,38 +105,6 @@ const char* glslTypeName(GLenum t) {
         return "samplerCube";
     default:
         return "other";
-    }
-}
-
-void mapShaderLog(const std::string& log, const shader::ShaderSource& source, std::string_view code,
-                  Severity defaultSeverity, Diagnostics& diags) {
-    std::istringstream in(log);
-    std::string line;
-    Diagnostic* last = nullptr;
-    auto fileOf = [&](int index) {
-        return index >= 0 && index < static_cast<int>(source.files.size())
-                   ? source.files[static_cast<std::size_t>(index)]
-                   : (source.files.empty() ? "" : source.files[0]);
-    };
-    while (std::getline(in, line)) {
-        if (line.empty()) {
-            continue;
-        }
-        const std::optional<DriverLogLine> parsed = DriverLogLine::parse(line);
-        if (!parsed) {
-            if (last != nullptr) {
-                last->notes.push_back(Diagnostic{Severity::Note, "", {}, line, {}});
-            } else {
-                last = &diags.report(defaultSeverity, code, {fileOf(0), 0, 0}, line);
-            }
-            continue;
-        }
-        const SourceLocation loc{fileOf(parsed->sourceString), parsed->line, parsed->column};
-        const Severity sev = parsed->error ? Severity::Error : Severity::Warning;
-        const std::string& message = parsed->message;
-        // A warning-level line in a failed compile stays a warning; the failure itself is an error below it.
-        std::string_view c = sev == Severity::Error ? code : std::string_view("PPS005");
-        last = &diags.report(sev, c, loc, message);
     }
 }
 

@@ -5,6 +5,7 @@
 
 #include "base/Diagnostic.h"
 #include "gpu/GlObject.h"
+#include "gpu/ShaderLogMap.h"
 #include "shader/ShaderSource.h"
 
 #include <map>
@@ -34,11 +35,6 @@ private:
     ProgramHandle program_;
     std::map<std::string, UniformInfo> uniforms_;
 };
-
-// Turns a driver info log into diagnostics at the original file and line. Understands Mesa ("0:12(5): error:
-// ...") and NVIDIA ("0(12) : error C0000: ...") styles; lines it cannot place go to the shader's main file.
-void mapShaderLog(const std::string& log, const shader::ShaderSource& source, std::string_view code,
-                  Severity defaultSeverity, Diagnostics& diags);
 
 bool isSamplerType(GLenum type);
 bool isRectSampler(GLenum type);

@@ -1,5 +1,6 @@
 #include "runtime/ChainLoader.h"
 
+#include "base/NearName.h"
 #include "format/ChainParser.h"
 #include "format/MaterialParser.h"
 #include "format/ParameterParser.h"
@@ -74,6 +75,22 @@ const AttributeDef* findAttribute(const PassClassInfo& info, const std::string& 
     return nullptr;
 }
 
+std::vector<std::string> attributeNames(const PassClassInfo& info) {
+    std::vector<std::string> names;
+    for (const AttributeDef& a : info.attributes) {
+        names.push_back(a.name);
+    }
+    return names;
+}
+
+std::vector<std::string> parameterNames(const ParameterBlock& params) {
+    std::vector<std::string> names;
+    for (const auto& [name, value] : params.all()) {
+        names.push_back(name);
+    }
+    return names;
+}
+
 std::string attributeList(const PassClassInfo& info) {
     std::string list;
     for (const AttributeDef& a : info.attributes) {
@@ -91,7 +108,8 @@ bool applyControllerOverride(LoadedChain& chain, const ParamOverride& o, Diagnos
         const AttributeDef* a = findAttribute(*c.info, o.param);
         if (a == nullptr) {
             diags.error("PPR007", where,
-                        "class " + o.target + " has no attribute '" + o.param + "' (it has " +
+                        "class " + o.target + " has no attribute '" + o.param + "'" +
+                            didYouMean(o.param, attributeNames(*c.info)) + " (it has " +
                             attributeList(*c.info) + ")");
             return false;
         }
@@ -132,7 +150,7 @@ bool applyOverride(LoadedChain& chain, const ParamOverride& o, Diagnostics& diag
         } else if (o.param != "EffectWeight") {
             diags.error("PPR007", where,
                         "pass " + std::to_string(i) + " (" + p.name() + ") has no parameter '" + o.param +
-                            "'");
+                            "'" + didYouMean(o.param, parameterNames(p.params)));
             return false;
         }
         if (type == format::ParamType::Texture) {
@@ -159,8 +177,16 @@ bool applyOverride(LoadedChain& chain, const ParamOverride& o, Diagnostics& diag
         p.params.set(o.param, v, problem);
     }
     if (matched == 0) {
+        std::vector<std::string> targets;
+        for (const LoadedPass& p : chain.passes) {
+            targets.push_back(p.name());
+        }
+        for (const LoadedController& c : chain.controllers) {
+            targets.push_back(c.className);
+        }
         diags.error("PPR007", where,
-                    "no pass " + std::string(isIndex ? "with index " : "uses a material named ") + o.target);
+                    "no pass " + std::string(isIndex ? "with index " : "uses a material named ") + o.target +
+                        (isIndex ? std::string() : didYouMean(o.target, targets)));
         return false;
     }
     return true;
@@ -178,7 +204,8 @@ std::optional<LoadedChain> loadChains(const std::vector<std::string>& chainFiles
         const PassClassInfo* info = registries.classes.find(cls);
         const AttributeDef* def = info == nullptr ? nullptr : findAttribute(*info, std::string(attr));
         if (def == nullptr) {
-            return "class " + std::string(cls) + " has no attribute '" + std::string(attr) + "' (it has " +
+            return "class " + std::string(cls) + " has no attribute '" + std::string(attr) + "'" +
+                   (info == nullptr ? std::string() : didYouMean(attr, attributeNames(*info))) + " (it has " +
                    (info == nullptr ? std::string() : attributeList(*info)) + ")";
         }
         if (def->type != type) {
@@ -220,8 +247,9 @@ std::optional<LoadedChain> loadChains(const std::vector<std::string>& chainFiles
                 if (!lp.params.has(o.name)) {
                     // Allowed (the shader may have the uniform), but a typo would otherwise go unnoticed.
                     diags.warning("PPC018", o.location,
-                                  "material '" + lp.name() + "' declares no parameter '" + o.name +
-                                      "'; the pass sets it anyway");
+                                  "material '" + lp.name() + "' declares no parameter '" + o.name + "'" +
+                                      didYouMean(o.name, parameterNames(lp.params)) +
+                                      "; the pass sets it anyway");
                 }
                 if (!lp.params.set(o.name, ParamValue{o.type, o.values, o.texture, o.location}, problem)) {
                     diags.error("PPC017", o.location, problem);

@@ -74,6 +74,9 @@ public:
                             std::vector<std::pair<std::string, unsigned>>& textures) = 0;
     // The sampler names beforeDraw supplies, which the material therefore need not declare.
     [[nodiscard]] virtual std::vector<std::string> providedTextures() const { return {}; }
+    // The pass's parameters the hook reads itself rather than through a uniform of the same name, so
+    // `ppfx check` does not call them unused (runtime/UniformCoverage.h).
+    [[nodiscard]] virtual std::vector<std::string> readParameters() const { return {}; }
 };
 
 // A special pass class (the original's SNMPostProcess* controllers). Named by Pass/@Class or <Controller

@@ -39,7 +39,6 @@ public:
         const int fileIndex = static_cast<int>(files_.size());
         files_.push_back(src.path());
         stack_.push_back(src.path());
-        out_ << "#line 1 " << fileIndex << "\n";
         std::istringstream in(src.text());
         std::string line;
         int lineNo = 0;
@@ -65,23 +64,22 @@ public:
                                            "': ppfx shaders are GLSL 4.50 core (#version 450 core)");
                     ok = false;
                 }
-                out_ << "\n";
+                emit("", fileIndex, lineNo);
                 continue;
             }
             if (d == "pragma" && trimLeft(rest).rfind("once", 0) == 0) {
                 onceFiles_.push_back(src.path());
-                out_ << "\n";
+                emit("", fileIndex, lineNo);
                 continue;
             }
             if (d == "include") {
                 ok = include(rest, src, here, depth) && ok;
-                out_ << "#line " << (lineNo + 1) << " " << fileIndex << "\n";
                 continue;
             }
             if (!trimLeft(line).empty() && trimLeft(line).rfind("//", 0) != 0) {
                 seenCode = true;
             }
-            out_ << line << "\n";
+            emit(line, fileIndex, lineNo);
         }
         stack_.pop_back();
         return ok;
@@ -102,14 +100,27 @@ public:
         if (!text) {
             return false;
         }
-        out_ << prefix;
+        emitGenerated(prefix);
         return expand(*text, 1);
+    }
+
+    // Lines the runtime writes itself (no file holds them), each ending in a line break.
+    void emitGenerated(std::string_view text) {
+        out_ << text;
+        lines_.insert(lines_.end(), static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')),
+                      LineOrigin{});
     }
 
     std::string code() const { return out_.str(); }
     const std::vector<std::string>& files() const { return files_; }
+    const std::vector<LineOrigin>& lines() const { return lines_; }
 
 private:
+    void emit(std::string_view text, int file, int line) {
+        out_ << text << "\n";
+        lines_.push_back(LineOrigin{file, line});
+    }
+
     bool include(std::string_view rest, const SourceText& from, const SourceLocation& here, int depth) {
         if (rest.size() < 2 || !((rest[0] == '"' && rest.find('"', 1) != std::string_view::npos) ||
                                  (rest[0] == '<' && rest.find('>', 1) != std::string_view::npos))) {
@@ -121,7 +132,8 @@ private:
         std::optional<std::string> resolved =
             format::resolveFile(name, format::parentDir(from.path()), paths_.shaderRoots);
         if (!resolved) {
-            diags_.error("PPS001", here, "include file not found: '" + name + "'");
+            Diagnostic& d = diags_.error("PPS001", here, "include file not found: '" + name + "'");
+            format::noteSearchedPlaces(d, name, format::parentDir(from.path()), paths_.shaderRoots);
             return false;
         }
         if (std::find(onceFiles_.begin(), onceFiles_.end(), *resolved) != onceFiles_.end()) {
@@ -150,12 +162,36 @@ private:
     const format::SearchPaths& paths_;
     Diagnostics& diags_;
     std::ostringstream out_;
+    std::vector<LineOrigin> lines_;
     std::vector<std::string> files_;
     std::vector<std::string> stack_;
     std::vector<std::string> onceFiles_;
 };
 
+// The runtime's head (every line of it generated) before the expanded files.
+ShaderSource assemble(const std::string& head, const Expander& ex, Stage stage) {
+    ShaderSource s;
+    s.stage = stage;
+    s.code = head + ex.code();
+    s.files = ex.files();
+    s.lines.assign(static_cast<std::size_t>(std::count(head.begin(), head.end(), '\n')), LineOrigin{});
+    s.lines.insert(s.lines.end(), ex.lines().begin(), ex.lines().end());
+    return s;
+}
+
 } // namespace
+
+SourceLocation ShaderSource::locate(int line, int column) const {
+    const std::string main = files.empty() ? std::string() : files.front();
+    if (line < 1 || line > static_cast<int>(lines.size())) {
+        return SourceLocation{main, 0, 0};
+    }
+    const LineOrigin& o = lines[static_cast<std::size_t>(line - 1)];
+    if (o.file < 0 || o.file >= static_cast<int>(files.size())) {
+        return SourceLocation{main, 0, 0}; // a line the runtime wrote: the shader as a whole
+    }
+    return SourceLocation{files[static_cast<std::size_t>(o.file)], o.line, column};
+}
 
 std::vector<std::string> vec4Outputs(const std::string& code) {
     // Comments out, then the declarations at brace depth 0: "[layout(...)] out [qualifiers] vec4 NAME;".
@@ -242,10 +278,7 @@ preprocessShaderText(const std::string& path, const std::string& text, Stage sta
     if (!wrapped.empty()) {
         head << "#define main ppfx_pass_main\n";
     }
-    ShaderSource s;
-    s.stage = stage;
-    s.code = head.str() + ex.code();
-    s.files = ex.files();
+    ShaderSource s = assemble(head.str(), ex, stage);
     s.defines = defines;
     s.wrappedOutput = wrapped;
     return s;
@@ -261,11 +294,10 @@ std::optional<ShaderSource> preprocessParts(const std::vector<SourcePart>& parts
     if (!ok) {
         return std::nullopt;
     }
-    ShaderSource s;
-    s.stage = stage;
-    s.code = std::string("#version 450 core\n") +
-             (stage == Stage::Vertex ? "#define PPFX_VERTEX 1\n" : "#define PPFX_FRAGMENT 1\n") + ex.code();
-    s.files = ex.files();
+    ShaderSource s =
+        assemble(std::string("#version 450 core\n") +
+                     (stage == Stage::Vertex ? "#define PPFX_VERTEX 1\n" : "#define PPFX_FRAGMENT 1\n"),
+                 ex, stage);
     return s;
 }
 

@@ -1,6 +1,8 @@
 // Preprocess stage of shaders: #include expansion with a line map, #version handling and injected defines.
-// The result is one GLSL string whose "#line L S" directives let compiler logs point back at the original
-// files: source-string number S indexes files().
+// The result is one GLSL string without #line directives and a table from each of its lines to the file and
+// line it came from. Driver messages are mapped through that table by the line number alone: Mesa reports
+// semantic errors (an undeclared name, a type mismatch) with source-string number 0 whatever "#line L S" said
+// (its parser's location rule drops S), so a "#line" map put an include's faults at the main file's lines.
 #pragma once
 
 #include "base/Diagnostic.h"
@@ -14,14 +16,26 @@ namespace ppfx::shader {
 
 enum class Stage { Vertex, Fragment };
 
+// Where one line of the preprocessed code came from: files[file], line `line` (1-based); file -1 for a line
+// the runtime wrote (the head, the epilogue's defines, generated fusion code).
+struct LineOrigin {
+    int file = -1;
+    int line = 0;
+};
+
 struct ShaderSource {
     Stage stage = Stage::Fragment;
     std::string code;               // what the GL compiler gets
-    std::vector<std::string> files; // source-string number -> file path (0 = the main file)
+    std::vector<std::string> files; // every file expanded, in order of first expansion (0 = the main file)
+    std::vector<LineOrigin> lines;  // line n of code (1-based) came from lines[n - 1]
     std::vector<std::pair<std::string, std::string>> defines;
     // With an epilogue: the name of the shader's one vec4 output, which the epilogue post-processes; empty
     // when the shader has none or several, and then the epilogue was not added.
     std::string wrappedOutput;
+
+    // The original file, line and column of a position in code (a driver's line and column). A line the
+    // runtime wrote, or one past the end, is the main file as a whole (line 0).
+    SourceLocation locate(int line, int column) const;
 };
 
 inline constexpr int kMaxIncludeDepth = 32;

@@ -78,6 +78,12 @@ BadInputCase parseCase(const std::filesystem::path& dir) {
             c.exitCode = std::stoi(value);
         } else if (key == "code") {
             c.code = value;
+        } else if (key == "warning") {
+            // A silent mistake made loud: the command succeeds (exit 0, no error unless said) but warns.
+            c.code = value;
+            c.severity = "warning";
+            c.exitCode = 0;
+            c.errors = 0;
         } else if (key == "errors") {
             c.errors = std::stoi(value);
         } else if (key == "stderr") {

@@ -18,7 +18,8 @@ struct BadInputCase {
     std::string what;                   // the first comment line of case.txt
     std::vector<std::string> args;      // ppfx's arguments, run in the scratch folder
     int exitCode = 1;                   // expected exit status
-    std::string code;                   // the diagnostic code the error must carry
+    std::string code;                   // the diagnostic code the error (or warning) must carry
+    std::string severity = "error";     // "warning" for a case whose command succeeds with a warning
     int errors = 1;                     // how many "error[" lines stderr must hold
     std::vector<std::string> stderrHas; // substrings stderr must contain (file:line:col, the message)
     std::vector<std::vector<std::string>> makes; // generator lines (see makeInputs)

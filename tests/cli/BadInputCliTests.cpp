@@ -124,8 +124,8 @@ TEST_P(BadInput, IsRejectedWithOneClearErrorAndNothingWritten) {
     EXPECT_FALSE(r.timedOut) << "hung\n" << what;
     EXPECT_EQ(r.signal, 0) << "crashed\n" << what;
     EXPECT_EQ(r.exitCode, c.exitCode) << what;
-    EXPECT_NE(r.err.find("error[" + c.code + "]"), std::string::npos) << "expected error[" << c.code << "]\n"
-                                                                      << what;
+    const std::string expected = c.severity + "[" + c.code + "]";
+    EXPECT_NE(r.err.find(expected), std::string::npos) << "expected " << expected << "\n" << what;
     EXPECT_EQ(countOf(r.err, "error["), c.errors) << "expected " << c.errors << " error(s)\n" << what;
     for (const std::string& s : c.stderrHas) {
         EXPECT_NE(r.err.find(s), std::string::npos) << "expected '" << s << "' in stderr\n" << what;

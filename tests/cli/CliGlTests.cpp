@@ -487,7 +487,8 @@ TEST_F(ApplyTest, DitherRemovesBandingFromASmoothHdrRamp) {
                 double mean = 0;
                 double target = 0;
                 for (int y = 0; y < h; ++y) {
-                    const double e = 255.0 * std::clamp(image::linearToSrgb(exact->sample(x, y, c)), 0.0f, 1.0f);
+                    const double e =
+                        255.0 * std::clamp(image::linearToSrgb(exact->sample(x, y, c)), 0.0f, 1.0f);
                     const double v = 255.0 * img.sample(x, y, c);
                     worstPixel = std::max(worstPixel, std::fabs(v - e));
                     mean += v;
@@ -785,12 +786,44 @@ TEST(CheckCompileTest, CompileFindsShaderErrorsThatPlainCheckCannot) {
                                        "}\n");
     writeMaterial(dir / "Broken.mat", "Broken.frag");
     const fs::path chain = writeChain(dir / "Broken.pp", "R8G8B8", {"Broken.mat"});
-    const ProcessResult plain = runPpfx({"check", chain.string()});
+    // Compiling is the default; --no-compile preprocesses only and cannot see the fault.
+    const ProcessResult plain = runPpfx({"check", "--no-compile", chain.string()});
     EXPECT_EQ(plain.exitCode, 0) << plain.err;
-    const ProcessResult compiled = runPpfx({"check", "--compile", chain.string()});
-    EXPECT_EQ(compiled.exitCode, 1) << compiled.err;
-    EXPECT_NE(compiled.err.find("error[PPS004]"), std::string::npos) << compiled.err;
-    EXPECT_NE(compiled.err.find(frag.string() + ":4:"), std::string::npos) << compiled.err;
+    EXPECT_NE(plain.err.find("0 error(s), 0 warning(s)"), std::string::npos) << plain.err;
+    for (const std::vector<std::string>& args : {std::vector<std::string>{"check", chain.string()},
+                                                 {"check", "--compile", chain.string()},
+                                                 {"check", (dir / "Broken.mat").string()}}) {
+        const ProcessResult compiled = runPpfx(args);
+        EXPECT_EQ(compiled.exitCode, 1) << compiled.err;
+        EXPECT_NE(compiled.err.find("error[PPS004]"), std::string::npos) << compiled.err;
+        EXPECT_NE(compiled.err.find(frag.string() + ":4:"), std::string::npos) << compiled.err;
+        EXPECT_NE(compiled.err.find("1 error(s), 0 warning(s)"), std::string::npos) << compiled.err;
+    }
+}
+
+// Without a context check says what it could not check and still checks the rest; --compile makes that an
+// error of its own (exit 3).
+TEST(CheckCompileTest, WithoutAContextCheckSaysWhatItLeftUnchecked) {
+    const fs::path dir = scratchDir("cli-check-no-context");
+    writeFile(dir / "Ok.frag", "#include \"common/postprocess.glsl\"\n"
+                               "uniform sampler2D SourceColor;\n"
+                               "void main() { fragColor = texture(SourceColor, vTexCoord); }\n");
+    writeMaterial(dir / "Ok.mat", "Ok.frag");
+    const fs::path chain = writeChain(dir / "Ok.pp", "R8G8B8", {"Ok.mat"});
+    ProcessOptions o;
+    o.extraEnvironment = {"PPFX_EGL_PLATFORM=wayland"};
+    const ProcessResult quiet = runProcess(ppfxBinary().string(), {"check", chain.string()}, o);
+    EXPECT_EQ(quiet.exitCode, 0) << quiet.err;
+    EXPECT_NE(quiet.err.find("warning[PPR016]"), std::string::npos) << quiet.err;
+    EXPECT_NE(quiet.err.find("not compiled"), std::string::npos) << quiet.err;
+    EXPECT_NE(quiet.err.find("PPG001"), std::string::npos) << quiet.err; // why, as a note
+    const ProcessResult strict = runProcess(ppfxBinary().string(), {"check", "--compile", chain.string()}, o);
+    EXPECT_EQ(strict.exitCode, 3) << strict.err;
+    EXPECT_NE(strict.err.find("error[PPG001]"), std::string::npos) << strict.err;
+    const ProcessResult skipped =
+        runProcess(ppfxBinary().string(), {"check", "--no-compile", chain.string()}, o);
+    EXPECT_EQ(skipped.exitCode, 0) << skipped.err;
+    EXPECT_EQ(skipped.err, "0 error(s), 0 warning(s)\n");
 }
 
 // ---------------------------------------------------------------------------------------------------------------

@@ -439,8 +439,8 @@ TEST_F(ChainParserTest, FormatDiagnosticIsGccStyle) {
     EXPECT_FALSE(c.has_value());
     ASSERT_EQ(diags.all().size(), 1u);
     EXPECT_EQ(formatDiagnostic(diags.all()[0]),
-              path + ":2:3: error[PPC009]: unknown element <Passes> (a chain holds <General> and <Pass> "
-                     "elements)\n");
+              path + ":2:3: error[PPC009]: unknown element <Passes> (did you mean 'Pass'?) (a chain holds "
+                     "<General>, <Controller> and <Pass> elements)\n");
     Diagnostic w{Severity::Warning, "PPC012", {"a.pp", 0, 0}, "msg", {}};
     w.notes.push_back(Diagnostic{Severity::Note, "", {"b.pp", 3, 0}, "here", {}});
     EXPECT_EQ(formatDiagnostic(w), "a.pp: warning[PPC012]: msg\n  b.pp:3: note: here\n");

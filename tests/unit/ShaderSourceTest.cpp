@@ -1,4 +1,4 @@
-// The shader preprocess stage: includes resolved relative to the including file, the #line map back to every
+// The shader preprocess stage: includes resolved relative to the including file, the line table back to every
 // original file, defines and stage macros, and each diagnostic (PPS001, 002, 003, 007, 010, 011) at its line.
 #include "shader/ShaderSource.h"
 
@@ -22,29 +22,20 @@ namespace fs = std::filesystem;
 using namespace ppfx;
 using namespace ppfx::shader;
 
-// What a GLSL compiler makes of the "#line L S" directives: for every non-directive line of code, the source
-// string number and line number it reports.
+// Every line of the preprocessed code with the file index and line its origin table gives, read the way
+// gpu/ShaderLogMap.cpp reads a driver's line number (1-based, counting every line of the code).
 struct MappedLine {
     int source;
     int line;
     std::string text;
 };
-std::vector<MappedLine> mapLines(const std::string& code) {
+std::vector<MappedLine> mapLines(const ShaderSource& s) {
     std::vector<MappedLine> out;
-    std::istringstream in(code);
+    std::istringstream in(s.code);
     std::string text;
-    int source = 0;
-    int line = 1;
-    while (std::getline(in, text)) {
-        int l = 0;
-        int s = 0;
-        if (std::sscanf(text.c_str(), "#line %d %d", &l, &s) == 2) {
-            line = l;
-            source = s;
-            continue;
-        }
-        out.push_back(MappedLine{source, line, text});
-        ++line;
+    for (std::size_t n = 0; std::getline(in, text); ++n) {
+        const LineOrigin o = n < s.lines.size() ? s.lines[n] : LineOrigin{-2, -2};
+        out.push_back(MappedLine{o.file, o.line, text});
     }
     return out;
 }
@@ -94,20 +85,24 @@ TEST_F(ShaderSourceTest, IncludesAreRelativeToTheIncludingFileAndLinesMapBack) {
     EXPECT_EQ(s->files, (std::vector<std::string>{mainPath, aPath, bPath}));
     EXPECT_EQ(s->code, "#version 450 core\n"
                        "#define PPFX_FRAGMENT 1\n"
-                       "#line 1 0\n"
                        "\n"
                        "// comment\n"
-                       "#line 1 1\n"
                        "\n"
                        "float a() { return 1.0; }\n"
-                       "#line 1 2\n"
                        "float b();\n"
                        "float b2();\n"
-                       "#line 4 1\n"
                        "float a2();\n"
-                       "#line 4 0\n"
                        "void main() {}\n");
-    const std::vector<MappedLine> lines = mapLines(s->code);
+    const std::vector<MappedLine> lines = mapLines(*s);
+    ASSERT_EQ(lines.size(), s->lines.size()); // one origin for every line, no more
+    EXPECT_EQ(lines[0].source, -1);           // the runtime's head
+    EXPECT_EQ(lines[1].source, -1);
+    EXPECT_EQ(s->locate(1, 1).line, 0); // a generated line is the main file as a whole
+    EXPECT_EQ(s->locate(1, 1).file, mainPath);
+    EXPECT_EQ(s->locate(99, 1).line, 0); // past the end likewise
+    EXPECT_EQ(s->locate(7, 5).file, bPath);
+    EXPECT_EQ(s->locate(7, 5).line, 1);
+    EXPECT_EQ(s->locate(7, 5).column, 5);
     const struct {
         const char* text;
         int source;
@@ -135,7 +130,6 @@ TEST_F(ShaderSourceTest, DefinesFollowVersionInOrderWithTheStageMacro) {
                        "#define TAPS 4\n"
                        "#define A vec2(1, 2)\n"
                        "#define PPFX_VERTEX 1\n"
-                       "#line 1 0\n"
                        "void main() {}\n");
     EXPECT_EQ(s->defines.size(), 2u);
 }
@@ -148,8 +142,9 @@ TEST_F(ShaderSourceTest, IncludeFallsBackToShaderRoots) {
     ASSERT_TRUE(s.has_value()) << formatDiagnostics(diags);
     ASSERT_EQ(s->files.size(), 2u);
     EXPECT_EQ(fs::path(s->files[1]), fs::path(lib).lexically_normal());
-    EXPECT_NE(s->code.find("#line 1 1\nfloat x();\n#line 2 0\nvoid main() {}\n"), std::string::npos)
-        << s->code;
+    EXPECT_NE(s->code.find("\nfloat x();\nvoid main() {}\n"), std::string::npos) << s->code;
+    EXPECT_EQ(s->locate(3, 1).file, s->files[1]);
+    EXPECT_EQ(s->locate(4, 1).line, 2);
 }
 
 TEST_F(ShaderSourceTest, PragmaOnceIncludesOnceOtherwiseRepeated) {
@@ -161,7 +156,7 @@ TEST_F(ShaderSourceTest, PragmaOnceIncludesOnceOtherwiseRepeated) {
     ASSERT_TRUE(s.has_value()) << formatDiagnostics(diags);
     std::size_t onceCount = 0;
     std::size_t twiceCount = 0;
-    for (const MappedLine& m : mapLines(s->code)) {
+    for (const MappedLine& m : mapLines(*s)) {
         onceCount += m.text == "float once();" ? 1 : 0;
         twiceCount += m.text == "float twice();" ? 1 : 0;
     }
@@ -287,8 +282,22 @@ TEST_F(ShaderSourceTest, FormatDiagnosticPointsAtTheIncludedFile) {
     const std::string aPath = write("a.glsl", "\n\n #include \"zz.glsl\"\n");
     EXPECT_FALSE(run(mainPath).has_value());
     ASSERT_EQ(diags.all().size(), 1u);
+    // Where it looked, in order: beside the including file, then each shader root.
     EXPECT_EQ(formatDiagnostic(diags.all()[0]),
-              aPath + ":3:2: error[PPS001]: include file not found: 'zz.glsl'\n");
+              aPath + ":3:2: error[PPS001]: include file not found: 'zz.glsl'\n  note: looked for " +
+                  (dir / "zz.glsl").lexically_normal().string() + "\n");
+}
+
+TEST_F(ShaderSourceTest, PPS001ListsEveryPlaceSearchedInOrder) {
+    paths.shaderRoots = {(dir / "rootA").string(), (dir / "rootB").string(), (dir / "rootA").string()};
+    const std::string mainPath = write("sub/main.frag", "#include \"lib/x.glsl\"\n");
+    EXPECT_FALSE(run(mainPath).has_value());
+    ASSERT_EQ(diags.all().size(), 1u);
+    const std::vector<Diagnostic>& notes = diags.all()[0].notes;
+    ASSERT_EQ(notes.size(), 3u); // rootA once
+    EXPECT_EQ(notes[0].message, "looked for " + (dir / "sub/lib/x.glsl").lexically_normal().string());
+    EXPECT_EQ(notes[1].message, "looked for " + (dir / "rootA/lib/x.glsl").lexically_normal().string());
+    EXPECT_EQ(notes[2].message, "looked for " + (dir / "rootB/lib/x.glsl").lexically_normal().string());
 }
 
 } // namespace

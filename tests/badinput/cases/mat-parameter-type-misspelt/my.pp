@@ -1,0 +1,4 @@
+<?xml version="1.0"?>
+<PostProcess Version="1">
+  <Pass Material="my.mat" />
+</PostProcess>

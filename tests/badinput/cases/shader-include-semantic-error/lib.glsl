@@ -1,0 +1,5 @@
+// A helper with a name nobody declared.
+#pragma once
+float gain() {
+    return undeclaredGain;
+}
