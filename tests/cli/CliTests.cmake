@@ -63,3 +63,8 @@ file(WRITE ${badinput_gl_labels}
   "  endif()\n"
   "endforeach()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${badinput_gl_labels})
+
+# docs/authoring.md run as written (its files, its commands, what they print): labels "viewer;gl".
+ppfx_add_cli_test_executable(ppfx_authoring_tests "viewer;gl" AuthoringDocTests.cpp)
+target_compile_definitions(ppfx_authoring_tests PRIVATE PPFX_VIEWER="$<TARGET_FILE:ppfx-view>")
+add_dependencies(ppfx_authoring_tests ppfx-view)

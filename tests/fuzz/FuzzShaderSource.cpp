@@ -1,10 +1,12 @@
-// libFuzzer target: the shader preprocessor (includes, #version, the output epilogue) and the text analysis
-// of pass fusion (comments, file-scope names, per-pixel reads) on arbitrary bytes (tests/fuzz/README.md). The
+// libFuzzer target: the shader preprocessor (includes, #version, the output epilogue), the uniform scan of
+// `ppfx check` (conditionals, #if expressions, declarations: shader/UniformScan.h) and the text analysis of
+// pass fusion (comments, file-scope names, per-pixel reads) on arbitrary bytes (tests/fuzz/README.md). The
 // scans are shader/GlslScanner.h's: long inputs must neither overflow the stack nor take quadratic time.
 #include "base/Diagnostic.h"
 #include "format/SearchPaths.h"
 #include "shader/PassFusion.h"
 #include "shader/ShaderSource.h"
+#include "shader/UniformScan.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -20,7 +22,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                                 "common/epilogue.glsl");
     if (s) {
         (void)ppfx::shader::vec4Outputs(s->code);
+        (void)ppfx::shader::declaredUniforms(*s);
     }
+    // The whole input as one #if expression too (the scan evaluates each directive's rest this way).
+    (void)ppfx::shader::evaluateCondition(text, {{"TAPS", "3"}, {"SELF", "SELF + 1"}});
     const ppfx::shader::FusionTraits t = ppfx::shader::analyseFusion(text);
     std::string plain = ppfx::shader::stripComments(text);
     (void)ppfx::shader::replacePixelReads(plain, "v");
