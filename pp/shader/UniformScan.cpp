@@ -176,6 +176,17 @@ private:
     }
 
     std::optional<long long> unary() {
+        // Each '(' and unary operator recurses: a bound on their nesting keeps adversarial input off the
+        // stack's end (no shader nests 256 deep).
+        if (++nesting_ > kMaxNesting) {
+            return std::nullopt;
+        }
+        std::optional<long long> v = unaryOperand();
+        --nesting_;
+        return v;
+    }
+
+    std::optional<long long> unaryOperand() {
         if (eat("!")) {
             const auto v = unary();
             return v ? std::optional<long long>(*v == 0 ? 1 : 0) : std::nullopt;
@@ -246,9 +257,11 @@ private:
         }
     }
 
+    static constexpr int kMaxNesting = 256;
     std::string_view text_;
     const Macros& macros_;
     int depth_;
+    int nesting_ = 0;
     std::size_t i_ = 0;
 };
 

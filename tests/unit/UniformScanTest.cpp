@@ -42,6 +42,15 @@ TEST(UniformScanTest, ConditionMacrosAndDefined) {
     EXPECT_FALSE(eval("1 ? 2 : 3").has_value()); // not evaluated: the scan says it is unsure instead
 }
 
+TEST(UniformScanTest, NestingIsBoundedNotTheStack) {
+    const auto nested = [](std::size_t n) {
+        return std::string(n, '(') + "1" + std::string(n, ')');
+    };
+    EXPECT_EQ(evaluateCondition(nested(200), {}), 1);
+    EXPECT_FALSE(evaluateCondition(nested(100000), {}).has_value());
+    EXPECT_FALSE(evaluateCondition(std::string(100000, '!') + "0", {}).has_value());
+}
+
 TEST(UniformScanTest, ASelfReferringMacroEndsUnevaluated) {
     EXPECT_FALSE(eval("A", {{"A", "A + 1"}}).has_value());
 }
