@@ -94,15 +94,6 @@ bool matches(const std::string& actual, const std::string& expected) {
     }
 }
 
-std::vector<std::string> lines(const std::string& text) {
-    std::vector<std::string> out;
-    std::istringstream in(text);
-    for (std::string l; std::getline(in, l);) {
-        out.push_back(l);
-    }
-    return out;
-}
-
 TEST(AuthoringDocTest, EveryStepOfTheFirstHourRunsAndPrintsWhatThePageSays) {
     if (!fs::exists(kXvfbRun)) {
         GTEST_SKIP() << kXvfbRun << " is absent (Debian package xvfb; cmake/setup-deps.sh installs it)";
@@ -129,7 +120,7 @@ TEST(AuthoringDocTest, EveryStepOfTheFirstHourRunsAndPrintsWhatThePageSays) {
         const std::string shell = (viewer ? std::string("xvfb-run -a ") : std::string()) + s.command;
         const ProcessResult r = runProcess("/bin/sh", {"-c", "{ " + shell + "; } 2>&1"}, o);
         ASSERT_EQ(r.exitCode, 0) << where << ": $ " << s.command << "\n" << r.out << r.err;
-        const std::vector<std::string> got = lines(r.out);
+        const std::vector<std::string> got = textLines(r.out);
         bool same = got.size() == s.expected.size();
         for (std::size_t i = 0; same && i < got.size(); ++i) {
             same = matches(got[i], s.expected[i]);

@@ -130,4 +130,13 @@ void expectRejected(const std::vector<std::string>& args, const std::string& cod
     }
 }
 
+std::vector<std::string> textLines(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+        out.push_back(line);
+    }
+    return out;
+}
+
 } // namespace ppfx::test

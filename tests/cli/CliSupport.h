@@ -33,6 +33,9 @@ std::optional<std::string> fileBytes(const fs::path& p);
 // Every name in dir (not recursive), sorted.
 std::vector<std::string> listDir(const fs::path& dir);
 
+// The lines of a text, without their line breaks.
+std::vector<std::string> textLines(const std::string& text);
+
 // Builds an image from a function of (x, y, channel) and writes it with ppfx's own writer. Fails the test
 // (ADD_FAILURE) and returns false when writing fails.
 bool writeTestImage(const fs::path& path, int width, int height, int channels, image::PixelType type,

@@ -24,20 +24,11 @@ std::string readDoc(const std::string& name) {
     return text.value_or("");
 }
 
-std::vector<std::string> lines(const std::string& text) {
-    std::vector<std::string> out;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);) {
-        out.push_back(line);
-    }
-    return out;
-}
-
 // The lines of one block of CLI11's help ("Options:", "Subcommands:"): from its title to the next blank line.
 std::vector<std::string> helpBlock(const std::string& help, const std::string& title) {
     std::vector<std::string> block;
     bool inside = false;
-    for (const std::string& line : lines(help)) {
+    for (const std::string& line : textLines(help)) {
         if (!inside) {
             inside = line == title;
         } else if (line.empty()) {
@@ -101,7 +92,7 @@ std::string docSection(const std::string& doc, const std::string& needle) {
     bool started = needle.empty();
     int level = started ? 2 : 0; // of the section being copied: the intro ends at the first "## "
     bool fenced = false;
-    for (const std::string& line : lines(doc)) {
+    for (const std::string& line : textLines(doc)) {
         if (line.rfind("```", 0) == 0) {
             fenced = !fenced;
         }
