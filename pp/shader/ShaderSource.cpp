@@ -1,6 +1,7 @@
 #include "shader/ShaderSource.h"
 
 #include "base/SourceText.h"
+#include "shader/Conditionals.h"
 #include "shader/GlslScanner.h"
 
 #include <algorithm>
@@ -31,9 +32,14 @@ std::string_view directive(std::string_view line, std::string_view& rest) {
     return line.substr(0, e);
 }
 
+// Expands includes as the compiler's preprocessor will see them: the conditionals are followed
+// (shader/Conditionals.h) with the defines of the head, so an #include in a branch not taken is left out, as
+// its #pragma once would otherwise hide the file from a later include that is taken.
 class Expander {
 public:
-    Expander(const format::SearchPaths& paths, Diagnostics& diags) : paths_(paths), diags_(diags) {}
+    Expander(const format::SearchPaths& paths, Diagnostics& diags,
+             const std::vector<std::pair<std::string, std::string>>& defines)
+        : paths_(paths), diags_(diags), conditions_(defines) {}
 
     bool expand(const SourceText& src, int depth) {
         const int fileIndex = static_cast<int>(files_.size());
@@ -52,6 +58,8 @@ public:
             std::string_view rest;
             std::string_view d = directive(line, rest);
             const SourceLocation here{src.path(), lineNo, static_cast<int>(line.find('#')) + 1};
+            conditions_.directive(d, rest, 0);
+            const bool skipped = !conditions_.active() && !conditions_.uncertain();
             if (d == "version") {
                 // Only the runtime writes #version; a file may repeat the one it is written for.
                 std::string r(rest);
@@ -65,6 +73,10 @@ public:
                     ok = false;
                 }
                 emit("", fileIndex, lineNo);
+                continue;
+            }
+            if (skipped && (d == "include" || d == "pragma")) {
+                emit("", fileIndex, lineNo); // in a branch not taken: the compiler never sees it
                 continue;
             }
             if (d == "pragma" && trimLeft(rest).rfind("once", 0) == 0) {
@@ -166,6 +178,7 @@ private:
     std::vector<std::string> files_;
     std::vector<std::string> stack_;
     std::vector<std::string> onceFiles_;
+    ConditionalState conditions_;
 };
 
 // The runtime's head (every line of it generated) before the expanded files.
@@ -255,7 +268,9 @@ std::optional<ShaderSource>
 preprocessShaderText(const std::string& path, const std::string& text, Stage stage,
                      const std::vector<std::pair<std::string, std::string>>& defines,
                      const format::SearchPaths& paths, Diagnostics& diags, const std::string& epilogue) {
-    Expander ex(paths, diags);
+    std::vector<std::pair<std::string, std::string>> known = defines;
+    known.emplace_back(stage == Stage::Vertex ? "PPFX_VERTEX" : "PPFX_FRAGMENT", "1");
+    Expander ex(paths, diags, known);
     if (!ex.expand(SourceText(path, text), 0)) {
         return std::nullopt;
     }
@@ -286,7 +301,7 @@ preprocessShaderText(const std::string& path, const std::string& text, Stage sta
 
 std::optional<ShaderSource> preprocessParts(const std::vector<SourcePart>& parts, Stage stage,
                                             const format::SearchPaths& paths, Diagnostics& diags) {
-    Expander ex(paths, diags);
+    Expander ex(paths, diags, {{stage == Stage::Vertex ? "PPFX_VERTEX" : "PPFX_FRAGMENT", "1"}});
     bool ok = true;
     for (const SourcePart& part : parts) {
         ok = ex.expand(SourceText(part.path, part.text), 0) && ok;

@@ -4,6 +4,7 @@
 // uniform inside "#ifdef BLOOM" counts only when BLOOM is defined.
 #pragma once
 
+#include "shader/Conditionals.h"
 #include "shader/ShaderSource.h"
 
 #include <optional>
@@ -26,11 +27,5 @@ struct UniformDecl {
 // Declarations at global scope ("[layout(...)] uniform [precision] TYPE NAME[N], NAME2;"), each name once,
 // in order. Uniform blocks are skipped (ppfx sets no block).
 std::vector<UniformDecl> declaredUniforms(const ShaderSource& source);
-
-// The value of a preprocessor #if expression with the given object-like macros (name -> replacement), or
-// nothing when it uses what the scan does not evaluate (function-like macros, a division by zero). An
-// identifier that is no macro is 0, as the C preprocessor has it.
-std::optional<long long> evaluateCondition(std::string_view expression,
-                                           const std::vector<std::pair<std::string, std::string>>& macros);
 
 } // namespace ppfx::shader

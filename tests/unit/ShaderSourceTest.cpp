@@ -300,4 +300,29 @@ TEST_F(ShaderSourceTest, PPS001ListsEveryPlaceSearchedInOrder) {
     EXPECT_EQ(notes[2].message, "looked for " + (dir / "rootB/lib/x.glsl").lexically_normal().string());
 }
 
+// An #include in a branch the compiler will not take is not expanded: its #pragma once must not hide the
+// file from a later include that is taken (BoxDown.frag without BLOOM lost finite.glsl, which the epilogue
+// needs), and a missing file there is no error, as in C.
+TEST_F(ShaderSourceTest, IncludesInBranchesNotTakenAreLeftOut) {
+    write("once.glsl", "#pragma once\nfloat once();\n");
+    const std::string mainPath = write("main.frag", "#ifdef BLOOM\n"
+                                                    "#include \"once.glsl\"\n"
+                                                    "#include \"missing.glsl\"\n"
+                                                    "#endif\n"
+                                                    "#if TAPS > 2 && defined(PPFX_FRAGMENT)\n"
+                                                    "#include \"once.glsl\"\n"
+                                                    "#endif\n");
+    std::optional<ShaderSource> s = run(mainPath, Stage::Fragment, {{"TAPS", "3"}});
+    ASSERT_TRUE(s.has_value()) << formatDiagnostics(diags);
+    EXPECT_TRUE(diags.empty()) << formatDiagnostics(diags);
+    EXPECT_NE(s->code.find("float once();"), std::string::npos) << s->code;
+    // The head's 3 lines, main.frag's 6 (the include taken has no line of its own, those left out are blank)
+    // and once.glsl's 2.
+    EXPECT_EQ(s->lines.size(), 3u + 6u + 2u);
+    // With BLOOM the first include takes the file and the second finds it done; the missing one is an error.
+    diags = Diagnostics();
+    EXPECT_FALSE(run(mainPath, Stage::Fragment, {{"BLOOM", "1"}, {"TAPS", "3"}}).has_value());
+    EXPECT_TRUE(hasDiagAt(diags, "PPS001", Severity::Error, mainPath, 3, 1)) << formatDiagnostics(diags);
+}
+
 } // namespace
