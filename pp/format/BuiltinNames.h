@@ -23,4 +23,9 @@ inline constexpr std::string_view Timer = "Timer";                     // float 
 inline constexpr std::string_view SourceSizeUniform = "ppfx_SourceSize";
 inline constexpr std::string_view SceneSizeUniform = "ppfx_SceneSize";
 
+// The output rule's uniforms (shaders/common/output.glsl), which the runtime sets in every step it wraps.
+inline constexpr std::string_view OutputLimitUniform = "ppfx_OutputLimit";
+inline constexpr std::string_view DitherAmplitudeUniform = "ppfx_DitherAmplitude";
+inline constexpr std::string_view DitherSaltUniform = "ppfx_DitherSalt";
+
 } // namespace ppfx::builtin

@@ -33,28 +33,34 @@ void SearchPaths::append(const SearchPaths& other) {
     textureRoots.insert(textureRoots.end(), other.textureRoots.begin(), other.textureRoots.end());
 }
 
+namespace {
+
+// The candidates for ref in the order they are tried: ref itself when absolute, else baseDir/ref, then
+// root/ref for each root. The one statement of the search order, for the lookup and for its error's notes.
+std::vector<fs::path> candidates(const std::string& ref, const std::string& baseDir,
+                                 const std::vector<std::string>& roots) {
+    const fs::path r(ref);
+    if (r.is_absolute()) {
+        return {r};
+    }
+    std::vector<fs::path> out = {fs::path(baseDir) / r};
+    for (const std::string& root : roots) {
+        out.push_back(fs::path(root) / r);
+    }
+    return out;
+}
+
+} // namespace
+
 std::optional<std::string> resolveFile(const std::string& ref, const std::string& baseDir,
                                        const std::vector<std::string>& roots) {
     if (ref.empty()) {
         return std::nullopt;
     }
     std::error_code ec;
-    auto accept = [&](const fs::path& candidate) -> std::optional<std::string> {
+    for (const fs::path& candidate : candidates(ref, baseDir, roots)) {
         if (fs::is_regular_file(candidate, ec)) {
             return candidate.lexically_normal().string();
-        }
-        return std::nullopt;
-    };
-    const fs::path r(ref);
-    if (r.is_absolute()) {
-        return accept(r);
-    }
-    if (auto hit = accept(fs::path(baseDir) / r)) {
-        return hit;
-    }
-    for (const std::string& root : roots) {
-        if (auto hit = accept(fs::path(root) / r)) {
-            return hit;
         }
     }
     return std::nullopt;
@@ -63,20 +69,11 @@ std::optional<std::string> resolveFile(const std::string& ref, const std::string
 std::vector<std::string> searchedPlaces(const std::string& ref, const std::string& baseDir,
                                         const std::vector<std::string>& roots) {
     std::vector<std::string> places;
-    auto add = [&places](const fs::path& p) {
-        std::string s = p.lexically_normal().string();
+    for (const fs::path& candidate : candidates(ref, baseDir, roots)) {
+        std::string s = candidate.lexically_normal().string();
         if (std::find(places.begin(), places.end(), s) == places.end()) {
             places.push_back(std::move(s));
         }
-    };
-    const fs::path r(ref);
-    if (r.is_absolute()) {
-        add(r);
-        return places;
-    }
-    add(fs::path(baseDir) / r);
-    for (const std::string& root : roots) {
-        add(fs::path(root) / r);
     }
     return places;
 }

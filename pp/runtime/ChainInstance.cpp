@@ -118,13 +118,13 @@ void setUniform(GLuint prog, const gpu::UniformInfo& u, const std::vector<double
 // The step's output rule (shaders/common/output.glsl). A shader the epilogue could not wrap has none of these
 // uniforms, and keeps its raw output.
 void setOutputRule(const gpu::Program& p, const plan::Step& st, unsigned salt) {
-    if (const gpu::UniformInfo* u = p.uniform("ppfx_OutputLimit")) {
+    if (const gpu::UniformInfo* u = p.uniform(std::string(builtin::OutputLimitUniform))) {
         glProgramUniform1f(p.get(), u->location, static_cast<float>(st.outputLimit));
     }
-    if (const gpu::UniformInfo* u = p.uniform("ppfx_DitherAmplitude")) {
+    if (const gpu::UniformInfo* u = p.uniform(std::string(builtin::DitherAmplitudeUniform))) {
         glProgramUniform1f(p.get(), u->location, static_cast<float>(st.ditherAmplitude));
     }
-    if (const gpu::UniformInfo* u = p.uniform("ppfx_DitherSalt")) {
+    if (const gpu::UniformInfo* u = p.uniform(std::string(builtin::DitherSaltUniform))) {
         glProgramUniform1ui(p.get(), u->location, static_cast<GLuint>(salt));
     }
 }
@@ -1112,7 +1112,7 @@ GLuint ChainInstance::render(GLuint input, const FrameTime& time, Diagnostics& d
             rep.defines = lp.material->shader.defines;
             rep.className = lp.def.className;
             rep.sourceRect = pg.sourceRect;
-            rep.outputRule = program.uniform("ppfx_OutputLimit") != nullptr;
+            rep.outputRule = program.uniform(std::string(builtin::OutputLimitUniform)) != nullptr;
             rep.sceneRect = pg.sceneRect;
             rep.step = static_cast<int>(si);
             rep.fusedStage = fg != nullptr ? static_cast<int>(k) : -1;

@@ -2,6 +2,7 @@
 
 #include "base/NearName.h"
 #include "format/BuiltinNames.h"
+#include "format/ParameterParser.h"
 #include "shader/ShaderSource.h"
 #include "shader/UniformScan.h"
 
@@ -17,15 +18,11 @@ namespace {
 // shader contract), and the output rule's uniforms of the epilogue it appends.
 bool setByRuntime(const std::string& name) {
     static const std::set<std::string, std::less<>> names = {
-        std::string(builtin::SourceColor),
-        std::string(builtin::SceneColor),
-        std::string(builtin::TargetDimension),
-        std::string(builtin::EffectWeight),
-        std::string(builtin::SourceSizeUniform),
-        std::string(builtin::SceneSizeUniform),
-        "ppfx_OutputLimit",
-        "ppfx_DitherAmplitude",
-        "ppfx_DitherSalt",
+        std::string(builtin::SourceColor),        std::string(builtin::SceneColor),
+        std::string(builtin::TargetDimension),    std::string(builtin::EffectWeight),
+        std::string(builtin::SourceSizeUniform),  std::string(builtin::SceneSizeUniform),
+        std::string(builtin::OutputLimitUniform), std::string(builtin::DitherAmplitudeUniform),
+        std::string(builtin::DitherSaltUniform),
     };
     return names.count(name) != 0;
 }
@@ -38,15 +35,9 @@ bool annotationOnly(const std::string& base) {
 
 // "Name[3]" -> ("Name", 3); "Name" -> ("Name", -1).
 std::pair<std::string, int> splitElement(const std::string& name) {
-    const std::size_t open = name.find('[');
-    if (open == std::string::npos || name.back() != ']') {
-        return {name, -1};
-    }
-    try {
-        return {name.substr(0, open), std::stoi(name.substr(open + 1, name.size() - open - 2))};
-    } catch (const std::exception&) {
-        return {name.substr(0, open), -1};
-    }
+    std::string base;
+    int index = -1;
+    return format::splitArrayName(name, base, index) ? std::pair{base, index} : std::pair{name, -1};
 }
 
 struct StageUniforms {

@@ -17,21 +17,6 @@ std::string_view trimLeft(std::string_view s) {
     return i == std::string_view::npos ? std::string_view() : s.substr(i);
 }
 
-// If line is a preprocessor directive "#name rest", returns name and sets rest.
-std::string_view directive(std::string_view line, std::string_view& rest) {
-    line = trimLeft(line);
-    if (line.empty() || line[0] != '#') {
-        return {};
-    }
-    line = trimLeft(line.substr(1));
-    std::size_t e = 0;
-    while (e < line.size() && (std::isalnum(static_cast<unsigned char>(line[e])) || line[e] == '_')) {
-        ++e;
-    }
-    rest = trimLeft(line.substr(e));
-    return line.substr(0, e);
-}
-
 // Expands includes as the compiler's preprocessor will see them: the conditionals are followed
 // (shader/Conditionals.h) with the defines of the head, so an #include in a branch not taken is left out, as
 // its #pragma once would otherwise hide the file from a later include that is taken.
@@ -55,8 +40,7 @@ public:
             if (!line.empty() && line.back() == '\r') {
                 line.pop_back();
             }
-            std::string_view rest;
-            std::string_view d = directive(line, rest);
+            const auto [d, rest] = splitDirective(line);
             const SourceLocation here{src.path(), lineNo, static_cast<int>(line.find('#')) + 1};
             conditions_.directive(d, rest, 0);
             const bool skipped = !conditions_.active() && !conditions_.uncertain();
